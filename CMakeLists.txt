@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.20)
+project(hic-sim VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Scenario simulator for hybrid impedance control of robot manipulators")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HIC_SIM_BUILD_TESTS "Build the GoogleTest suites and CLI tests" ON)
+option(HIC_SIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(HIC_SIM_WERROR "Treat warnings in hic-sim's own code as errors" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6.0 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.9 REQUIRED)
+find_package(valijson REQUIRED)
+find_package(muparser REQUIRED)
+
+# Warnings apply to our targets only (not to global flags): see hic_warnings.
+add_library(hic_warnings INTERFACE)
+target_compile_options(hic_warnings INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<BOOL:${HIC_SIM_WERROR}>:-Werror>)
+
+add_subdirectory(src)
+
+if(HIC_SIM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(HIC_SIM_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,34 @@
+# One static library per layer; each layer's own CMakeLists.txt lists its files.
+# common    error vocabulary (header-only)
+# algebra   polynomials, rational functions, impedance classes, the impedance DSL, duality
+# model     plant models: the revolute-prismatic arm, contact geometry
+# expr      expressions of time and signals (muparser) for commands and guards
+# sim       CVODE integrator, plants, controllers, stage machine, the simulation loop
+# scenario  the scenario data model (plain structs, no JSON)
+# io        scenario loading and schema validation, trace writing and reading
+# analysis  trace comparison, frequency responses, sampled-data stability
+# cli       the hic-sim executable: one file per subcommand, no physics
+configure_file(common/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/hic/version.h @ONLY)
+
+add_library(hic_common INTERFACE)
+target_include_directories(hic_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}
+                                                ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(hic_common INTERFACE hic_warnings)
+
+function(hic_add_layer name)
+  add_library(hic_${name} STATIC)
+  add_library(hic::${name} ALIAS hic_${name})
+  target_link_libraries(hic_${name} PUBLIC hic_common)
+endfunction()
+
+foreach(layer algebra model expr scenario sim io analysis)
+  hic_add_layer(${layer})
+  add_subdirectory(${layer})
+endforeach()
+
+add_library(hic_core INTERFACE)
+add_library(hic::core ALIAS hic_core)
+target_link_libraries(hic_core INTERFACE hic_algebra hic_model hic_expr hic_scenario hic_sim
+                                         hic_io hic_analysis)
+
+add_subdirectory(cli)

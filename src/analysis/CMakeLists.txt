@@ -1,0 +1,4 @@
+target_link_libraries(hic_analysis PUBLIC hic_algebra hic_scenario hic_io)
+target_sources(hic_analysis PRIVATE
+  placeholder_analysis.cpp
+)
