@@ -24,6 +24,10 @@ find_package(muparser REQUIRED)
 add_library(hic_warnings INTERFACE)
 target_compile_options(hic_warnings INTERFACE -Wall -Wextra -Wpedantic
                        $<$<BOOL:${HIC_SIM_WERROR}>:-Werror>)
+# GCC 12 reports -Wrestrict inside libstdc++'s std::string concatenation at -O2/-O3, a known
+# false positive (GCC bug 105651, fixed in GCC 13); it says nothing about our code.
+target_compile_options(hic_warnings INTERFACE
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 
 add_subdirectory(src)
 

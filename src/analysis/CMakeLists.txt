@@ -1,4 +1,5 @@
 target_link_libraries(hic_analysis PUBLIC hic_algebra hic_scenario hic_io)
 target_sources(hic_analysis PRIVATE
-  placeholder_analysis.cpp
+  trace_diff.cpp
+  diff_report_format.cpp
 )

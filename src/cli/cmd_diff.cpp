@@ -1,17 +1,121 @@
-// Placeholder until the subcommand is built (see its issue).
+// hic-sim diff EXPECTED.csv ACTUAL.csv: compares two traces inside a tolerance tube
+// (analysis/trace_diff.h, docs/diff.md).
+#include <charconv>
 #include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
 
+#include "analysis/diff_report_format.h"
+#include "analysis/trace_diff.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
+#include "cli/guarded.h"
+#include "common/error.h"
+#include "io/trace_reader.h"
 
 namespace hic::cli {
 
+namespace {
+
+struct DiffCliOptions {
+  std::string expected;
+  std::string actual;
+  double atol = kDefaultAtol;
+  double rtol = kDefaultRtol;
+  std::vector<std::string> tolerances;  // COL=ATOL[,RTOL]
+  bool interpolate = false;
+  std::vector<std::string> ignore;
+  bool json = false;
+};
+
+double parse_tolerance_number(std::string_view text, const std::string& spec, const char* what) {
+  double value = 0.0;
+  const char* last = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), last, value);
+  if (text.empty() || ec != std::errc() || ptr != last) {
+    throw InputError("--tol '" + spec + "': " + what + " '" + std::string(text) +
+                     "' is not a number; expected COL=ATOL[,RTOL], e.g. F1=1e-6,1e-4");
+  }
+  return value;
+}
+
+// "COL=ATOL" (rtol 0: the tube is exactly ATOL wide) or "COL=ATOL,RTOL".
+std::pair<std::string, Tolerance> parse_tolerance_spec(const std::string& spec) {
+  const std::size_t eq = spec.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw InputError("--tol '" + spec + "': expected COL=ATOL[,RTOL], e.g. F1=1e-6,1e-4");
+  }
+  const std::string_view values = std::string_view(spec).substr(eq + 1);
+  const std::size_t comma = values.find(',');
+  Tolerance tol{parse_tolerance_number(values.substr(0, comma), spec, "ATOL"), 0.0};
+  if (comma != std::string_view::npos) {
+    tol.rtol = parse_tolerance_number(values.substr(comma + 1), spec, "RTOL");
+  }
+  return {spec.substr(0, eq), tol};
+}
+
+DiffOptions library_options(const DiffCliOptions& cli) {
+  DiffOptions options;
+  options.defaults = {cli.atol, cli.rtol};
+  options.interpolate = cli.interpolate;
+  options.ignore_columns = cli.ignore;
+  for (const auto& spec : cli.tolerances) {
+    auto [name, tol] = parse_tolerance_spec(spec);
+    if (!options.per_column.emplace(name, tol).second) {
+      throw InputError("--tol given twice for column '" + name + "'");
+    }
+  }
+  return options;
+}
+
+int run_diff(const DiffCliOptions& cli) {
+  const DiffOptions options = library_options(cli);
+  const Trace expected = read_trace(cli.expected);
+  const Trace actual = read_trace(cli.actual);
+  const DiffReport report = diff_traces(expected, actual, options);
+  if (cli.json) {
+    std::cout << diff_report_json(report).dump(2) << '\n';
+  } else {
+    std::cout << format_diff_table(report);
+  }
+  return report.same() ? kExitOk : kExitFailed;
+}
+
+constexpr const char* kFooter =
+    R"(A sample passes when |actual - expected| <= atol + rtol * (max - min of the
+expected column over the whole trace). See docs/diff.md.
+
+Examples:
+  hic-sim diff golden/peg.csv out/peg.csv
+  hic-sim diff golden/peg.csv out/peg.csv --rtol 1e-4 --tol F1=1e-3 --tol x1=1e-9,1e-5
+  hic-sim diff coarse.csv fine.csv --interpolate --ignore xm1 --json
+
+Exit status: 0 same within tolerance, 1 different, 2 unreadable input or bad option.)";
+
+}  // namespace
+
 void setup_diff(CLI::App& app, int& exit_code) {
-  CLI::App* sub = app.add_subcommand("diff", "(not yet available)");
-  sub->callback([&exit_code]() {
-    std::cerr << "hic-sim: 'diff' is not available yet\n";
-    exit_code = kExitFailed;
-  });
+  auto cli = std::make_shared<DiffCliOptions>();
+  CLI::App* sub = app.add_subcommand("diff", "Compare two traces inside a tolerance tube");
+  sub->footer(kFooter);
+  sub->add_option("EXPECTED", cli->expected, "Baseline trace (CSV written by hic-sim run)")
+      ->required();
+  sub->add_option("ACTUAL", cli->actual, "Trace to check against the baseline")->required();
+  sub->add_option("--atol", cli->atol, "Absolute tolerance, in each column's unit")
+      ->capture_default_str();
+  sub->add_option("--rtol", cli->rtol, "Tolerance as a fraction of the expected column's range")
+      ->capture_default_str();
+  sub->add_option("--tol", cli->tolerances, "Tolerance of one column (RTOL omitted: 0); repeatable")
+      ->type_name("COL=ATOL[,RTOL]")
+      ->allow_extra_args(false);
+  sub->add_flag("--interpolate", cli->interpolate,
+                "Read ACTUAL at EXPECTED's times (linear), for traces on different grids");
+  sub->add_option("--ignore", cli->ignore, "Leave column COL out of the comparison; repeatable")
+      ->type_name("COL")
+      ->allow_extra_args(false);
+  sub->add_flag("--json", cli->json, "Print the report as JSON");
+  sub->callback([cli, &exit_code]() { exit_code = guarded([&] { return run_diff(*cli); }); });
 }
 
 }  // namespace hic::cli

@@ -1,17 +1,109 @@
-// Placeholder until the subcommand is built (see its issue).
+// hic-sim run [SCENARIO.json] [-o FILE] [--every N] [--param NAME=VALUE]... [--json]
 #include <iostream>
+#include <memory>
+#include <optional>
 
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
+#include "cli/guarded.h"
+#include "io/builtin_scenarios.h"
+#include "io/run_report.h"
+#include "io/scenario_loader.h"
+#include "io/trace_writer.h"
+#include "sim/simulation.h"
 
 namespace hic::cli {
+namespace {
+
+struct RunOptions {
+  std::string scenario;  // empty: the built-in default (peg-in-the-hole)
+  std::string output;    // empty: <scenario name>.csv; "-": stdout
+  bool no_trace = false;
+  int every = 0;         // 0: the scenario's output.every
+  std::vector<std::string> params;
+  bool json = false;
+};
+
+class WriterSink final : public sim::TraceSink {
+ public:
+  explicit WriterSink(io::TraceWriter& writer) : writer_(writer) {}
+  void row(double t, std::string_view stage, const double* values) override {
+    writer_.row(t, stage, values);
+  }
+
+ private:
+  io::TraceWriter& writer_;
+};
+
+scenario::ParameterMap parse_overrides(const std::vector<std::string>& params) {
+  scenario::ParameterMap overrides;
+  for (const auto& p : params) overrides.insert(io::parse_parameter_assignment(p));
+  return overrides;
+}
+
+int run_scenario(const RunOptions& o) {
+  const scenario::ParameterMap overrides = parse_overrides(o.params);
+  const scenario::Scenario s = o.scenario.empty() ? io::load_default_scenario(overrides)
+                                                  : io::load_scenario(o.scenario, overrides);
+  sim::Simulation simulation(s);
+
+  io::RunContext context{s.name, s.file, "", true};
+  std::optional<io::TraceWriter> writer;
+  std::optional<WriterSink> sink;
+  if (!o.no_trace) {
+    writer.emplace(o.output.empty() ? s.name + ".csv" : o.output, simulation.trace_columns());
+    sink.emplace(*writer);
+  }
+  const sim::RunSummary summary =
+      simulation.run(sink ? &*sink : nullptr, o.every > 0 ? o.every : s.output.every);
+  if (writer) {
+    if (summary.outcome.ok()) {
+      writer->finish();
+    } else {
+      writer->finish_incomplete();
+    }
+    context.trace_path = writer->final_path();
+    context.trace_complete = summary.outcome.ok();
+  }
+  // With the trace on stdout the report goes to stderr, so the two never mix.
+  std::ostream& out = o.output == "-" ? std::cerr : std::cout;
+  if (o.json) {
+    out << io::run_report_json(summary, context).dump(2) << '\n';
+  } else {
+    io::print_run_report(out, summary, context);
+  }
+  if (!summary.outcome.ok()) {
+    std::cerr << "hic-sim: run failed: " << sim::to_string(summary.outcome.status) << " at t = "
+              << summary.outcome.time << " s in stage '" << summary.outcome.stage
+              << "': " << summary.outcome.message << '\n';
+    return kExitFailed;
+  }
+  return kExitOk;
+}
+
+}  // namespace
 
 void setup_run(CLI::App& app, int& exit_code) {
-  CLI::App* sub = app.add_subcommand("run", "(not yet available)");
-  sub->callback([&exit_code]() {
-    std::cerr << "hic-sim: 'run' is not available yet\n";
-    exit_code = kExitFailed;
-  });
+  auto options = std::make_shared<RunOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "run", "Simulate a scenario (the built-in peg-in-the-hole task when none is given)");
+  sub->add_option("scenario", options->scenario, "Scenario file (JSON)");
+  sub->add_option("-o,--output", options->output,
+                  "Trace file (CSV; default <scenario name>.csv; '-' for stdout)");
+  sub->add_flag("--no-trace", options->no_trace, "Write no trace (summary only)");
+  sub->add_option("--every", options->every, "Write one trace row every N controller samples")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--param", options->params, "Override a scenario parameter: NAME=VALUE");
+  sub->add_flag("--json", options->json, "Print the summary as JSON");
+  sub->footer(
+      "Examples:\n"
+      "  hic-sim run scenarios/fig5_resistive_position.json -o fig5.csv\n"
+      "  hic-sim run scenarios/fig6_capacitive_notch.json --param w=40 --json -o -\n"
+      "  hic-sim run            # the built-in peg-in-the-hole task\n"
+      "Exit status: 0 completed, 1 the run failed (timeout, divergence, solver),\n"
+      "2 invalid scenario or option, 3 the trace could not be written.\n"
+      "A failed run keeps its trace as FILE.incomplete.");
+  sub->callback([options, &exit_code]() { exit_code = guarded([&] { return run_scenario(*options); }); });
 }
 
 }  // namespace hic::cli

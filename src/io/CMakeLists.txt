@@ -1,4 +1,31 @@
-target_link_libraries(hic_io PUBLIC hic_scenario hic_algebra nlohmann_json::nlohmann_json valijson)
+target_link_libraries(hic_io PUBLIC hic_scenario hic_algebra hic_expr hic_sim nlohmann_json::nlohmann_json valijson)
 target_sources(hic_io PRIVATE
   placeholder_io.cpp
+  trace_reader.cpp
+  trace_writer.cpp
+  run_report.cpp
+  builtin_scenarios.cpp
+  json_document.cpp
+  json_fields.cpp
+  schema_validator.cpp
+  scenario_loader.cpp
+  scenario_loader_values.cpp
+  scenario_loader_plant.cpp
+  scenario_loader_stages.cpp
 )
+
+# The scenario schema is embedded in the program (io/schema_validator.cpp) so that hic-sim
+# validates from any directory; CMake re-configures when the schema changes.
+set(HIC_SCENARIO_SCHEMA ${PROJECT_SOURCE_DIR}/schemas/scenario.schema.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${HIC_SCENARIO_SCHEMA})
+file(READ ${HIC_SCENARIO_SCHEMA} HIC_SCENARIO_SCHEMA_TEXT)
+configure_file(scenario_schema_text.h.in
+               ${CMAKE_CURRENT_BINARY_DIR}/generated/io/scenario_schema_text.h @ONLY)
+target_include_directories(hic_io PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
+# The built-in default scenario (`hic-sim run` with no file) is embedded the same way.
+set(HIC_DEFAULT_SCENARIO ${PROJECT_SOURCE_DIR}/scenarios/peg_in_hole.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${HIC_DEFAULT_SCENARIO})
+file(READ ${HIC_DEFAULT_SCENARIO} HIC_DEFAULT_SCENARIO_TEXT)
+configure_file(builtin_scenario_text.h.in
+               ${CMAKE_CURRENT_BINARY_DIR}/generated/io/builtin_scenario_text.h @ONLY)

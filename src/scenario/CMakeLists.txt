@@ -1,4 +1,4 @@
 target_link_libraries(hic_scenario PUBLIC hic_algebra)
 target_sources(hic_scenario PRIVATE
-  placeholder_scenario.cpp
+  symbols.cpp
 )

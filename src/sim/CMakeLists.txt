@@ -1,4 +1,18 @@
-target_link_libraries(hic_sim PUBLIC hic_algebra hic_model hic_expr hic_scenario SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared)
+target_link_libraries(hic_sim PUBLIC hic_algebra hic_model hic_expr hic_scenario
+                      SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+                      SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
+                      SUNDIALS::sunnonlinsolfixedpoint_shared)
 target_sources(hic_sim PRIVATE
-  placeholder_sim.cpp
+  arm_plant.cpp
+  axis_law.cpp
+  cvode_integrator.cpp
+  discrete_filter.cpp
+  guard.cpp
+  outcome.cpp
+  plant_factory.cpp
+  port_plant.cpp
+  signal_breakpoints.cpp
+  simulation.cpp
+  stage_machine.cpp
+  zrem_realization.cpp
 )

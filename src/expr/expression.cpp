@@ -1,0 +1,52 @@
+#include "expr/expression.h"
+
+#include <muParser.h>
+
+#include "common/error.h"
+#include "expr/parse_error.h"
+#include "expr/parser_setup.h"
+
+namespace hic::expr {
+
+namespace {
+
+std::vector<std::string> used_variables(mu::Parser& parser, std::string_view text,
+                                        const std::vector<std::string>& names) {
+  std::vector<std::string> used;
+  try {
+    for (const auto& entry : parser.GetUsedVar()) used.push_back(entry.first);
+  } catch (const mu::ParserError& error) {
+    throw translate_parse_error(error, text, names);
+  }
+  return used;  // a std::map's keys: sorted
+}
+
+}  // namespace
+
+Expression::Expression(std::string_view text, const SymbolTable& symbols)
+    : text_(text), parser_(std::make_unique<mu::Parser>()) {
+  configure(*parser_);
+  const std::vector<std::string> names = symbols.names();
+  for (const auto& name : names) parser_->DefineVar(name, symbols.find(name));
+  compile(*parser_, text_, names);
+  used_ = used_variables(*parser_, text_, names);
+  parser_->Eval();  // GetUsedVar resets muparser to re-parse lazily: parse again now
+}
+
+Expression::Expression(Expression&&) noexcept = default;
+Expression& Expression::operator=(Expression&&) noexcept = default;
+Expression::~Expression() = default;
+
+double Expression::evaluate() const {
+  return parser_->Eval();
+}
+
+void check_expression(std::string_view text, const std::vector<std::string>& names) {
+  SymbolTable table;
+  for (const auto& name : names) {
+    if (name != kPiName) table.define(name);
+  }
+  const Expression compiled(text, table);
+}
+
+}  // namespace hic::expr

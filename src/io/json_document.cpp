@@ -1,0 +1,88 @@
+#include "io/json_document.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "common/error.h"
+
+namespace hic::io {
+
+namespace {
+
+struct LineColumn {
+  std::size_t line = 1;
+  std::size_t column = 1;
+};
+
+// nlohmann reports the byte count read when the error was found (1-based: the offending byte).
+LineColumn line_column_of(std::string_view text, std::size_t byte) {
+  LineColumn where;
+  const std::size_t end = byte == 0 ? 0 : std::min(byte - 1, text.size());
+  for (std::size_t i = 0; i < end; ++i) {
+    if (text[i] == '\n') {
+      ++where.line;
+      where.column = 1;
+    } else {
+      ++where.column;
+    }
+  }
+  return where;
+}
+
+// nlohmann's message starts "[json.exception.parse_error.101] parse error at line 1, column 2:
+// syntax error while parsing value - ..."; keep the part after the last ": " prefix chain.
+std::string short_parse_message(const std::string& what) {
+  const std::string marker = "syntax error while parsing ";
+  const std::size_t at = what.find(marker);
+  return at == std::string::npos ? what : what.substr(at);
+}
+
+}  // namespace
+
+nlohmann::json parse_json_text(std::string_view text, const std::string& label) {
+  try {
+    return nlohmann::json::parse(text.begin(), text.end());
+  } catch (const nlohmann::json::parse_error& e) {
+    const LineColumn where = line_column_of(text, e.byte);
+    throw InputError("invalid JSON at line " + std::to_string(where.line) + ", column " +
+                         std::to_string(where.column) + ": " + short_parse_message(e.what()),
+                     Location{label, "", std::nullopt});
+  }
+}
+
+nlohmann::json read_json_file(const std::string& path) {
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored)) {
+    throw InputError("is a directory, not a JSON file", Location{path, "", std::nullopt});
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("cannot open the file", Location{path, "", std::nullopt});
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError("cannot read the file", Location{path, "", std::nullopt});
+  return parse_json_text(text.str(), path);
+}
+
+std::string json_kind(const nlohmann::json& value) {
+  switch (value.type()) {
+    case nlohmann::json::value_t::null:
+      return "null";
+    case nlohmann::json::value_t::boolean:
+      return "a boolean";
+    case nlohmann::json::value_t::number_integer:
+    case nlohmann::json::value_t::number_unsigned:
+    case nlohmann::json::value_t::number_float:
+      return "a number";
+    case nlohmann::json::value_t::string:
+      return "a string";
+    case nlohmann::json::value_t::array:
+      return "an array";
+    case nlohmann::json::value_t::object:
+      return "an object";
+    default:
+      return "an unsupported value";
+  }
+}
+
+}  // namespace hic::io

@@ -1,0 +1,98 @@
+#include "io/run_report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+
+namespace hic::io {
+namespace {
+
+// JSON has no NaN: a value that does not apply (a position command on a force axis) is null.
+nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+std::string fixed(double v, int digits = 6) {
+  if (!std::isfinite(v)) return "-";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
+  return buffer;
+}
+
+nlohmann::json axis_json(const sim::AxisFinal& a, int index) {
+  nlohmann::json j{{"axis", index}, {"mode", a.mode},     {"x", number(a.x)},
+                   {"v", number(a.v)}, {"F", number(a.F)}, {"xm", number(a.xm)},
+                   {"vm", number(a.vm)}, {"Fm", number(a.Fm)}};
+  if (a.mode == "position") {
+    j["velocity_error"] = number(a.velocity_error);
+    j["position_error"] = number(a.position_error);
+  } else {
+    j["force_error"] = number(a.force_error);
+  }
+  return j;
+}
+
+}  // namespace
+
+nlohmann::json run_report_json(const sim::RunSummary& s, const RunContext& c) {
+  nlohmann::json j;
+  j["scenario"] = {{"name", c.scenario_name}, {"file", c.scenario_file}};
+  j["ok"] = s.outcome.ok();
+  j["outcome"] = {{"status", sim::to_string(s.outcome.status)},
+                  {"message", s.outcome.message},
+                  {"time", s.outcome.time},
+                  {"stage", s.outcome.stage}};
+  j["stages"] = nlohmann::json::array();
+  for (const auto& e : s.stages) j["stages"].push_back({{"name", e.name}, {"entered", e.time}});
+  j["mode_events"] = nlohmann::json::array();
+  for (const auto& e : s.mode_events) j["mode_events"].push_back({{"time", e.time}, {"mode", e.mode}});
+  j["axes"] = nlohmann::json::array();
+  for (std::size_t i = 0; i < s.axes.size(); ++i) {
+    j["axes"].push_back(axis_json(s.axes[i], static_cast<int>(i) + 1));
+  }
+  j["plant"] = nlohmann::json::object();
+  for (const auto& [name, value] : s.plant_values) j["plant"][name] = number(value);
+  j["warnings"] = s.warnings;
+  j["solver"] = {{"steps", s.solver.steps},
+                 {"rhs_evaluations", s.solver.rhs_evaluations},
+                 {"restarts", s.solver.restarts},
+                 {"root_returns", s.solver.root_returns},
+                 {"error_test_failures", s.solver.error_test_failures},
+                 {"nonlinear_failures", s.solver.nonlinear_failures}};
+  j["samples"] = s.samples;
+  j["simulated_time"] = s.simulated_time;
+  j["wall_time"] = s.wall_time;
+  j["real_time_factor"] = s.real_time_factor();
+  j["trace"] = {{"path", c.trace_path}, {"complete", c.trace_complete}};
+  return j;
+}
+
+void print_run_report(std::ostream& out, const sim::RunSummary& s, const RunContext& c) {
+  out << "scenario  " << c.scenario_name;
+  if (!c.scenario_file.empty()) out << " (" << c.scenario_file << ")";
+  out << "\noutcome   " << sim::to_string(s.outcome.status) << " at t = " << fixed(s.outcome.time)
+      << " s in stage '" << s.outcome.stage << "': " << s.outcome.message << '\n';
+  for (const auto& e : s.stages) out << "stage     " << e.name << " entered at " << fixed(e.time) << " s\n";
+  for (const auto& e : s.mode_events) out << "contact   " << e.mode << " at " << fixed(e.time) << " s\n";
+  for (std::size_t i = 0; i < s.axes.size(); ++i) {
+    const auto& a = s.axes[i];
+    out << "axis " << i + 1 << "    " << a.mode << ": x = " << fixed(a.x) << " m, v = " << fixed(a.v)
+        << " m/s, F = " << fixed(a.F) << " N; ";
+    if (a.mode == "position") {
+      out << "v - vm = " << fixed(a.velocity_error) << " m/s, x - xm = " << fixed(a.position_error)
+          << " m\n";
+    } else {
+      out << "F - Fm = " << fixed(a.force_error) << " N\n";
+    }
+  }
+  for (const auto& [name, value] : s.plant_values) out << "plant     " << name << " = " << fixed(value) << '\n';
+  for (const auto& w : s.warnings) out << "warning   " << w << '\n';
+  out << "solver    " << s.solver.steps << " steps, " << s.solver.rhs_evaluations << " RHS evaluations, "
+      << s.solver.restarts << " restarts, " << s.solver.root_returns << " root returns, "
+      << s.solver.error_test_failures << " error-test failures\n";
+  out << "speed     " << fixed(s.simulated_time) << " s simulated in " << fixed(s.wall_time * 1e3, 4)
+      << " ms: " << fixed(s.real_time_factor(), 4) << "x real time (" << s.samples << " samples)\n";
+  if (!c.trace_path.empty()) {
+    out << "trace     " << c.trace_path << (c.trace_complete ? "" : " (incomplete)") << '\n';
+  }
+}
+
+}  // namespace hic::io

@@ -1,0 +1,246 @@
+#include "io/scenario_loader.h"
+
+#include <charconv>
+#include <cmath>
+
+#include "common/did_you_mean.h"
+#include "expr/symbol_table.h"
+#include "io/json_document.h"
+#include "io/json_fields.h"
+#include "io/json_pointer.h"
+#include "io/scenario_loader_parts.h"
+#include "io/schema_validator.h"
+
+namespace hic::io {
+
+using namespace scenario;
+
+namespace {
+
+const std::vector<std::string> kTopLevelKeys = {
+    "$schema", "name",    "description", "seed",   "duration", "parameters",
+    "plant",   "initial", "controller",  "solver", "output",   "stages"};
+
+bool is_measured_name(std::string_view name) {
+  for (const std::string_view base : {"xm", "vm", "Fm", "x", "v", "F"}) {
+    if (name.size() > base.size() && name.substr(0, base.size()) == base &&
+        name.find_first_not_of("0123456789", base.size()) == std::string_view::npos) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// A parameter given as an expression over other parameters.
+struct PendingParameter {
+  std::string name;
+  std::string text;
+  std::string pointer;
+};
+
+// Evaluates expression parameters once the parameters they use are known (the JSON reader does
+// not keep the file's key order, so the order is that of the dependencies).
+void resolve_parameters(const JsonReader& reader, std::vector<PendingParameter> pending,
+                        ParameterMap& parameters) {
+  while (!pending.empty()) {
+    bool progress = false;
+    for (auto it = pending.begin(); it != pending.end();) {
+      try {
+        const JsonReader partial(reader.file(), parameters);
+        parameters[it->name] = partial.number(nlohmann::json(it->text), it->pointer);
+        it = pending.erase(it);
+        progress = true;
+      } catch (const InputError&) {
+        ++it;
+      }
+    }
+    if (progress) continue;
+    // Nothing can be evaluated: report the first one's own error, or a cycle.
+    ParameterMap assumed = parameters;
+    for (const auto& other : pending) assumed.emplace(other.name, 1.0);
+    assumed.erase(pending.front().name);
+    const JsonReader all(reader.file(), assumed);
+    all.number(nlohmann::json(pending.front().text), pending.front().pointer);
+    reader.fail(pending.front().pointer, "parameter '" + pending.front().name +
+                                             "' depends, through other parameters, on itself");
+  }
+}
+
+ParameterMap read_parameters(const JsonObject& top, const ParameterMap& overrides) {
+  const JsonReader& reader = top.reader();
+  nlohmann::json values = nlohmann::json::object();
+  const std::string at = top.pointer("parameters");
+  if (top.has("parameters")) {
+    values = top.require("parameters");
+    if (!values.is_object())
+      reader.fail(at, "expected an object of parameters, got " + json_kind(values));
+  }
+  std::vector<std::string> known;
+  for (const auto& [name, value] : values.items()) known.push_back(name);
+  for (const auto& [name, value] : overrides) {
+    if (!values.contains(name)) {
+      reader.fail(at, "cannot override parameter '" + name + "': the scenario does not define it" +
+                          did_you_mean(name, known));
+    }
+    if (!std::isfinite(value))
+      reader.fail(at, "override of parameter '" + name + "' is not finite");
+    values[name] = value;
+  }
+  ParameterMap parameters;
+  std::vector<PendingParameter> pending;
+  for (const auto& [name, value] : values.items()) {
+    const std::string name_at = json_pointer_append(at, name);
+    if (const std::string rule = check_user_name(name); !rule.empty()) {
+      reader.fail(name_at, "parameter name '" + name + "': " + rule);
+    }
+    if (value.is_number()) {
+      parameters[name] = reader.number(value, name_at);
+    } else if (value.is_string()) {
+      pending.push_back({name, reader.nonempty_string(value, name_at), name_at});
+    } else {
+      reader.fail(name_at, "expected a number or an expression over other parameters for '" + name +
+                               "', got " + json_kind(value));
+    }
+  }
+  resolve_parameters(reader, std::move(pending), parameters);
+  return parameters;
+}
+
+void read_initial(const JsonObject& top, Scenario& scenario) {
+  if (!top.has("initial")) return;
+  const JsonReader& reader = top.reader();
+  const JsonObject initial(reader, top.require("initial"), top.pointer("initial"), {"x", "v"},
+                           "the initial state");
+  for (const char* key : {"x", "v"}) {
+    if (!initial.has(key)) continue;
+    auto values = reader.numbers(initial.require(key), initial.pointer(key));
+    if (values.size() != static_cast<std::size_t>(scenario.axes())) {
+      const int axes = scenario.axes();
+      reader.fail(initial.pointer(key), "has " + std::to_string(values.size()) +
+                                            " entries, the plant has " + std::to_string(axes) +
+                                            (axes == 1 ? " axis" : " axes"));
+    }
+    (key[0] == 'x' ? scenario.initial_x : scenario.initial_v) = std::move(values);
+  }
+}
+
+void read_settings(const JsonObject& top, Scenario& scenario) {
+  const JsonReader& reader = top.reader();
+  if (top.has("controller")) {
+    const JsonObject c(reader, top.require("controller"), top.pointer("controller"),
+                       {"type", "sample_rate", "zrem_discretization"}, "the controller");
+    c.choice_or("type", {"hic"}, 0);
+    scenario.controller.kind = ControllerSpec::Kind::Hic;
+    scenario.controller.sample_rate = c.number_or("sample_rate", 1000.0, NumberRule::Positive);
+    scenario.controller.zrem = c.choice_or("zrem_discretization", {"tustin", "zoh"}, 0) == 0
+                                   ? ControllerSpec::Discretization::Tustin
+                                   : ControllerSpec::Discretization::Zoh;
+  }
+  if (top.has("solver")) {
+    const JsonObject s(reader, top.require("solver"), top.pointer("solver"),
+                       {"method", "rtol", "atol", "max_step"}, "the solver");
+    scenario.solver.method = s.choice_or("method", {"adams", "bdf"}, 0) == 0
+                                 ? SolverSpec::Method::Adams
+                                 : SolverSpec::Method::Bdf;
+    scenario.solver.rtol = s.number_or("rtol", 1e-8, NumberRule::Positive);
+    scenario.solver.atol = s.number_or("atol", 1e-10, NumberRule::Positive);
+    scenario.solver.max_step = s.number_or("max_step", 0.0, NumberRule::NonNegative);
+  }
+  if (top.has("output")) {
+    const JsonObject o(reader, top.require("output"), top.pointer("output"), {"every"},
+                       "the output");
+    scenario.output.every = static_cast<int>(o.integer_or("every", 1, 1));
+  }
+}
+
+Scenario build_scenario(const nlohmann::json& document, const std::string& file_label,
+                        const ParameterMap& overrides) {
+  const ParameterMap no_parameters;
+  const JsonReader bare(file_label, no_parameters);
+  const JsonObject top_bare(bare, document, "", kTopLevelKeys, "the scenario");
+
+  Scenario scenario;
+  scenario.file = file_label;
+  scenario.parameters = read_parameters(top_bare, overrides);
+  const JsonReader reader(file_label, scenario.parameters);
+  const JsonObject top(reader, document, "", kTopLevelKeys, "the scenario");
+
+  if (top.has("$schema")) top.string("$schema");
+  scenario.name = reader.nonempty_string(top.require("name"), top.pointer("name"));
+  if (scenario.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                                      "0123456789_.-") != std::string::npos) {
+    reader.fail(top.pointer("name"), "scenario name '" + scenario.name +
+                                         "' may only use letters, digits, '_', '-' and '.'");
+  }
+  scenario.description = top.string_or("description", "");
+  scenario.seed = static_cast<std::uint64_t>(top.integer_or("seed", 0, 0));
+  scenario.duration = top.number("duration", NumberRule::Positive);
+  detail::read_plant(reader, top.require("plant"), top.pointer("plant"), scenario);
+  read_initial(top, scenario);
+  read_settings(top, scenario);
+  scenario.stages =
+      detail::read_stages(reader, top.require("stages"), top.pointer("stages"), scenario);
+  return scenario;
+}
+
+}  // namespace
+
+std::string check_user_name(std::string_view name) {
+  const auto is_letter = [](char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_';
+  };
+  const auto is_digit = [](char c) { return c >= '0' && c <= '9'; };
+  if (name.empty()) return "a name may not be empty";
+  if (!is_letter(name[0])) return "a name starts with a letter or '_'";
+  for (const char c : name) {
+    if (!is_letter(c) && !is_digit(c)) return "a name uses only letters, digits and '_'";
+  }
+  for (const std::string_view reserved : {"s", "t", "ts", "pi"}) {
+    if (name == reserved) return "'" + std::string(reserved) + "' is reserved";
+  }
+  if (name == "q1" || name == "q2" || is_measured_name(name)) {
+    return "'" + std::string(name) + "' is the name of a measured signal";
+  }
+  if (expr::is_reserved_name(name)) {
+    return "'" + std::string(name) + "' is reserved by the expression language";
+  }
+  return "";
+}
+
+Scenario parse_scenario(const nlohmann::json& document, const std::string& file_label,
+                        const ParameterMap& overrides) {
+  // The schema is the contract; the loader's own reading finds the same structural errors
+  // with better messages (did you mean, expected ranges), so its error is reported first.
+  const auto violations = validate_scenario_schema(document);
+  Scenario scenario = build_scenario(document, file_label, overrides);
+  if (!violations.empty()) check_scenario_schema(document, file_label);
+  return scenario;
+}
+
+Scenario load_scenario(const std::string& path, const ParameterMap& overrides) {
+  return parse_scenario(read_json_file(path), path, overrides);
+}
+
+std::pair<std::string, double> parse_parameter_assignment(std::string_view text) {
+  const std::size_t eq = text.find('=');
+  const std::string shown = "'" + std::string(text) + "'";
+  if (eq == std::string_view::npos || eq == 0) {
+    throw InputError("--param " + shown + ": expected NAME=VALUE, e.g. Ke=2000");
+  }
+  const std::string name(text.substr(0, eq));
+  const std::string_view value_text = text.substr(eq + 1);
+  if (const std::string rule = check_user_name(name); !rule.empty()) {
+    throw InputError("--param " + shown + ": parameter name '" + name + "': " + rule);
+  }
+  double value = 0.0;
+  const auto [end, error] =
+      std::from_chars(value_text.data(), value_text.data() + value_text.size(), value);
+  if (error != std::errc() || end != value_text.data() + value_text.size() ||
+      !std::isfinite(value)) {
+    throw InputError("--param " + shown + ": '" + std::string(value_text) +
+                     "' is not a finite number");
+  }
+  return {name, value};
+}
+
+}  // namespace hic::io

@@ -1,0 +1,37 @@
+#pragma once
+// Internal to the scenario loader: the readers of its parts, one file per part
+// (scenario_loader_values.cpp, scenario_loader_plant.cpp, scenario_loader_stages.cpp).
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "io/json_fields.h"
+#include "scenario/scenario.h"
+
+namespace hic::io::detail {
+
+// Checks `text` against the names it may use (scenario/symbols.h); errors carry the column.
+void check_expression_at(const JsonReader& reader, const std::string& text,
+                         const std::string& pointer, const std::vector<std::string>& names);
+
+scenario::Impedance read_impedance(const JsonReader& reader, const nlohmann::json& value,
+                                   const std::string& pointer);
+
+// `names`: what an expression signal may use.
+scenario::Signal read_signal(const JsonReader& reader, const nlohmann::json& value,
+                             const std::string& pointer, const std::vector<std::string>& names);
+
+scenario::Guard read_guard(const JsonReader& reader, const nlohmann::json& value,
+                           const std::string& pointer, const std::vector<std::string>& names);
+
+// Fills scenario.plant and sizes scenario.initial_x / initial_v to the number of axes.
+void read_plant(const JsonReader& reader, const nlohmann::json& value, const std::string& pointer,
+                scenario::Scenario& scenario);
+
+// Needs scenario.parameters, plant and axis count already filled.
+std::vector<scenario::Stage> read_stages(const JsonReader& reader, const nlohmann::json& value,
+                                         const std::string& pointer,
+                                         const scenario::Scenario& scenario);
+
+}  // namespace hic::io::detail

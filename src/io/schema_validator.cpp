@@ -1,0 +1,97 @@
+#include "io/schema_validator.h"
+
+#include <algorithm>
+#include <charconv>
+
+#include <valijson/adapters/nlohmann_json_adapter.hpp>
+#include <valijson/schema.hpp>
+#include <valijson/schema_parser.hpp>
+#include <valijson/validation_results.hpp>
+#include <valijson/validator.hpp>
+
+#include "common/error.h"
+#include "io/json_pointer.h"
+#include "io/scenario_schema_text.h"
+
+namespace hic::io {
+
+namespace {
+
+// Parsed once, on first use; the schema text is a compile-time constant, so a failure here
+// is a build defect (std::exception -> internal error), not a user error.
+struct ParsedSchema {
+  valijson::Schema schema;
+  ParsedSchema() {
+    const auto document = nlohmann::json::parse(generated::kScenarioSchemaText);
+    valijson::SchemaParser parser(valijson::SchemaParser::kDraft7);
+    parser.populateSchema(valijson::adapters::NlohmannJsonAdapter(document), schema);
+  }
+};
+
+const valijson::Schema& scenario_schema() {
+  static const ParsedSchema parsed;
+  return parsed.schema;
+}
+
+// valijson names a path as {"<root>", "[stages]", "[0]", "[name]"}: a key and an index look
+// alike, so walk the document to tell them apart.
+std::string pointer_of(const std::vector<std::string>& context, const nlohmann::json& document) {
+  std::string pointer;
+  const nlohmann::json* node = &document;
+  for (std::size_t i = 1; i < context.size(); ++i) {
+    std::string step = context[i];
+    if (step.size() >= 2 && step.front() == '[' && step.back() == ']') {
+      step = step.substr(1, step.size() - 2);
+    }
+    if (node != nullptr && node->is_array()) {
+      std::size_t index = 0;
+      std::from_chars(step.data(), step.data() + step.size(), index);
+      pointer = json_pointer_append(pointer, index);
+      node = index < node->size() ? &(*node)[index] : nullptr;
+    } else {
+      pointer = json_pointer_append(pointer, step);
+      node =
+          node != nullptr && node->is_object() && node->contains(step) ? &(*node)[step] : nullptr;
+    }
+  }
+  return pointer;
+}
+
+}  // namespace
+
+std::string_view scenario_schema_text() {
+  return generated::kScenarioSchemaText;
+}
+
+std::vector<SchemaViolation> validate_scenario_schema(const nlohmann::json& document) {
+  valijson::Validator validator(valijson::Validator::kStrongTypes);
+  valijson::ValidationResults results;
+  std::vector<SchemaViolation> violations;
+  std::vector<std::size_t> depth;
+  if (validator.validate(scenario_schema(), valijson::adapters::NlohmannJsonAdapter(document),
+                         &results)) {
+    return violations;
+  }
+  for (const auto& error : results) {
+    violations.push_back({pointer_of(error.context, document), error.description});
+    depth.push_back(error.context.size());
+  }
+  // Deepest first; among equals, valijson's order (innermost constraint first).
+  std::vector<std::size_t> order(violations.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return depth[a] > depth[b]; });
+  std::vector<SchemaViolation> sorted;
+  for (const std::size_t i : order) sorted.push_back(violations[i]);
+  return sorted;
+}
+
+void check_scenario_schema(const nlohmann::json& document, const std::string& file_label) {
+  const auto violations = validate_scenario_schema(document);
+  if (violations.empty()) return;
+  const auto& first = violations.front();
+  throw InputError("does not match the scenario schema: " + first.message,
+                   Location{file_label, first.pointer, std::nullopt});
+}
+
+}  // namespace hic::io

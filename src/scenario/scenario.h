@@ -1,0 +1,234 @@
+#pragma once
+// The scenario data model: plain structs with defaults, filled by io/scenario_loader from a
+// JSON file (schemas/scenario.schema.json, docs/scenario-format.md) and read by the
+// simulation and the checks. Nothing here knows about JSON or files.
+//
+// Every struct that came from the file keeps `pointer`, the JSON pointer (RFC 6901) of its
+// object, so that errors found later (at run time) can still name the place.
+//
+// Units: SI throughout. Positions m, velocities m/s, forces N, times s, rates Hz,
+// stiffness N/m, damping N s/m, masses kg, angles rad, inertia kg m^2.
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "algebra/duality.h"   // ControlMode
+#include "algebra/rational.h"  // Rational
+
+namespace hic::scenario {
+
+using ParameterMap = std::map<std::string, double, std::less<>>;
+
+// An impedance as written (DSL text or coefficient lists) and as parsed, with the scenario's
+// parameters substituted.
+struct Impedance {
+  std::string text;  // as written, or "num=[...], den=[...]" for coefficient lists
+  Rational Z;        // N s/m: F(s) = Z(s) v(s)
+  std::string pointer;
+};
+
+// Narrow-band noise: a seeded multisine, sum of `components` sines with frequencies drawn
+// uniformly in [center - bandwidth/2, center + bandwidth/2] and uniform random phases, scaled
+// so that its RMS value is `rms`. Smooth, so the integrator needs no special care, and
+// reproducible from (seed, pointer) alone.
+struct NoiseSpec {
+  double rms = 0.0;        // units of the signal
+  double center = 0.0;     // rad/s
+  double bandwidth = 0.0;  // rad/s
+  int components = 16;
+  std::uint64_t seed = 0;  // combined with the scenario seed
+};
+
+// A signal of time: a command or an environment source.
+// Built-in kinds are functions of the signal's clock: absolute time for environment
+// sources, stage time for stage commands. Expressions (muparser syntax) may use `t`
+// (absolute time), `ts` (stage time), the scenario's parameters and, in stage commands,
+// values latched on entry to the stage.
+struct Signal {
+  enum class Kind { Constant, Step, Ramp, Sine, Noise, Expression, Sum };
+  Kind kind = Kind::Constant;
+  double value = 0.0;      // Constant: the value
+  double time = 0.0;       // Step: switching time; Ramp: start time (s)
+  double before = 0.0;     // Step: value before `time`
+  double after = 0.0;      // Step: value from `time` on
+  double slope = 0.0;      // Ramp: units per second, from `time` on
+  double offset = 0.0;     // Ramp: value until `time`; Sine: added constant
+  double amplitude = 0.0;  // Sine
+  double omega = 0.0;      // Sine: rad/s
+  double phase = 0.0;      // Sine: rad; value = offset + amplitude * sin(omega t + phase)
+  NoiseSpec noise;         // Noise
+  std::string expression;  // Expression
+  std::vector<Signal> terms;  // Sum: the sum of the terms
+  std::string pointer;
+};
+
+// Commands of one axis in one stage. Position mode: x_m, v_m, a_m = dv_m/dt (eq. 17 needs
+// all three); when only `x` is given, v and a are its derivatives; when only `v` is given,
+// x is the value at stage entry plus its integral. Force mode: F_m (eq. 23).
+struct AxisCommand {
+  std::optional<Signal> x;  // m
+  std::optional<Signal> v;  // m/s
+  std::optional<Signal> a;  // m/s^2
+  std::optional<Signal> F;  // N
+};
+
+struct AxisStage {
+  ControlMode mode = ControlMode::Position;
+  Impedance manipulator;   // Zm (eqs. 16, 22)
+  Impedance environment;   // Ze seen by this axis in this stage (the design model used by
+                           // check-duality; for port plants it is the plant's own Ze)
+  AxisCommand command;
+  std::string pointer;
+};
+
+// Guards fire transitions. They are evaluated at controller samples on the measured signals.
+struct Guard {
+  enum class Kind {
+    Expression,  // fires when `expression` is non-zero
+    Settled,     // fires when |expression| <= band has held for `duration` s of stage time
+    After,       // fires when stage time >= duration
+    All,         // all children fire at the same sample
+    Any          // any child fires
+  };
+  Kind kind = Kind::Expression;
+  std::string expression;
+  double band = 0.0;
+  double duration = 0.0;
+  std::vector<Guard> children;
+  std::string pointer;
+};
+
+inline constexpr const char* kEndStage = "end";  // Transition::to that ends the run
+
+struct Transition {
+  Guard when;
+  std::string to;  // a stage name, or kEndStage; default: the next stage (or the end)
+  std::string pointer;
+};
+
+// A value computed once, on entry to the stage, from the measured signals, and usable by
+// name in the stage's commands and guards ("hold the position you had at contact").
+struct Latch {
+  std::string name;
+  std::string expression;
+  std::string pointer;
+};
+
+struct Stage {
+  std::string name;
+  std::vector<AxisStage> axes;  // one per task axis
+  std::vector<Latch> latches;
+  std::vector<Transition> transitions;  // checked in order; the first that fires wins
+  std::optional<double> timeout;        // s of stage time; exceeding it fails the run
+  std::string pointer;
+};
+
+// --- plants ---------------------------------------------------------------------------------
+
+// Independent one-DOF ports: the robot after its inverse-dynamics inner loop (eq. 3), a
+// physical mass behind it so that the sampled force cancellation is realistic, in contact
+// with an environment Ze(s) and sources: F = Ze (v - v_e) - F_e  (eqs. 14, 19, 21).
+struct PortEnvironment {
+  Impedance impedance;              // Ze
+  std::optional<Signal> velocity;   // v_e, m/s (absolute time)
+  std::optional<Signal> force;      // F_e, N (absolute time)
+  std::string pointer;
+};
+
+struct PortPlant {
+  double robot_mass = 1.0;                  // kg
+  std::vector<PortEnvironment> environment;  // one per axis
+};
+
+// The revolute-prismatic arm of Fig. 11 (paper-notes.md, docs/arm-model.md).
+struct ArmModelParameters {
+  double I1 = 0.0;  // kg m^2, link-1 inertia about joint 1
+  double m2 = 0.0;  // kg, point mass at the end of the prismatic link
+  double g = 9.81;  // m/s^2, gravity along -x2
+};
+
+// Passive spring-damper between wrist and tool; the wrist sensor reads its force.
+struct ToolSpec {
+  double mass = 0.0;       // kg
+  double stiffness = 0.0;  // N/m (isotropic in the plane)
+  double damping = 0.0;    // N s/m
+};
+
+// The surface x1 = surface_x1 (material at larger x1) with a slot (docs/contact-model.md).
+struct SurfaceSpec {
+  double surface_x1 = 0.0;     // m
+  double hole_x2_low = 0.0;    // m
+  double hole_x2_high = 0.0;   // m
+  double depth = 0.0;          // m
+  double stiffness = 0.0;      // N/m
+  double damping = 0.0;        // N s/m
+  double mu = 0.0;             // Coulomb friction coefficient
+  double viscous = 0.0;        // N s/m, along the face
+  double stick_stiffness = 0.0;  // N/m, tangential spring while sticking
+  double stick_damping = 0.0;    // N s/m
+  std::string pointer;
+};
+
+struct Limits2 {
+  double low[2] = {0.0, 0.0};
+  double high[2] = {0.0, 0.0};
+};
+
+struct ArmPlant {
+  ArmModelParameters plant;             // the physical arm
+  ArmModelParameters controller_model;  // what the inner loop believes (default: = plant)
+  ToolSpec tool;
+  std::optional<SurfaceSpec> surface;
+  std::optional<std::vector<double>> torque_limit;  // |u1| N m, |u2| N
+  std::optional<Limits2> joint_limits;             // q1 rad, q2 m
+};
+
+using Plant = std::variant<PortPlant, ArmPlant>;
+
+// --- controller and solver -----------------------------------------------------------------
+
+struct ControllerSpec {
+  enum class Kind { Hic };
+  enum class Discretization { Zoh, Tustin };
+  Kind kind = Kind::Hic;
+  double sample_rate = 1000.0;  // Hz
+  Discretization zrem = Discretization::Tustin;  // how Zrem becomes a discrete filter
+};
+
+struct SolverSpec {
+  enum class Method { Adams, Bdf };
+  Method method = Method::Adams;
+  // Defaults keep forces within 1e-3 N of a converged run (rtol 1e-10) on the peg-in-the-hole
+  // task (docs/performance.md): measured 5e-4 N.
+  double rtol = 1e-7;
+  double atol = 1e-9;
+  double max_step = 0.0;  // s; 0: no limit beyond the sample period
+};
+
+struct OutputSpec {
+  int every = 1;  // one trace row per `every` controller samples
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::string file;  // where it was loaded from ("" when built in code)
+  ParameterMap parameters;
+  std::uint64_t seed = 0;
+  double duration = 1.0;  // s
+  Plant plant;
+  ControllerSpec controller;
+  SolverSpec solver;
+  OutputSpec output;
+  std::vector<double> initial_x;  // m, task-space position per axis
+  std::vector<double> initial_v;  // m/s
+  std::vector<Stage> stages;
+
+  int axes() const { return static_cast<int>(initial_x.size()); }
+  bool is_port() const { return std::holds_alternative<PortPlant>(plant); }
+};
+
+}  // namespace hic::scenario

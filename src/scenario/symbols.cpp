@@ -1,0 +1,36 @@
+#include "scenario/symbols.h"
+
+namespace hic::scenario {
+
+std::vector<std::string> measured_symbols(const Scenario& scenario) {
+  std::vector<std::string> names;
+  for (int i = 1; i <= scenario.axes(); ++i) {
+    for (const char* base : {"x", "v", "F", "xm", "vm", "Fm"}) {
+      names.push_back(base + std::to_string(i));
+    }
+  }
+  if (!scenario.is_port()) {
+    names.push_back("q1");
+    names.push_back("q2");
+  }
+  return names;
+}
+
+std::vector<std::string> symbols_for(const Scenario& scenario, const Stage* stage,
+                                     ExpressionContext context, std::size_t latch_limit) {
+  std::vector<std::string> names{"t", "pi"};
+  for (const auto& [name, value] : scenario.parameters) names.push_back(name);
+  if (context == ExpressionContext::Source || stage == nullptr) return names;
+  names.push_back("ts");
+  const std::size_t latches =
+      context == ExpressionContext::Command ? stage->latches.size() : latch_limit;
+  for (std::size_t k = 0; k < latches && k < stage->latches.size(); ++k) {
+    names.push_back(stage->latches[k].name);
+  }
+  if (context == ExpressionContext::Measure) {
+    for (auto& n : measured_symbols(scenario)) names.push_back(std::move(n));
+  }
+  return names;
+}
+
+}  // namespace hic::scenario

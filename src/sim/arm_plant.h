@@ -1,0 +1,58 @@
+#pragma once
+// The revolute-prismatic arm of Fig. 11 (docs/arm-model.md) carrying a passive tool on a
+// spring-damper, optionally against the surface with a hole (docs/contact-model.md).
+// State: q1 (rad), q2 (m), q1d, q2d, then the tool tip p1, p2 (m) and p1d, p2d (m/s).
+//   M(q) qdd + C(q, qd) + G(q) = u - J^T F              arm, F = wrist force on the tool
+//   m_t pdd = F + F_contact(p, pd) + m_t g              tool (gravity along -x2)
+//   F = K_t (x - p) + B_t (v - pd)                      the wrist sensor reads the spring
+// The inner loop (eq. 3) in task space with measured-force cancellation runs at the
+// controller rate with the controller's model of the arm: u = J^T (D a + h + F).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "model/revolute_prismatic_arm.h"
+#include "model/surface_with_hole.h"
+#include "scenario/scenario.h"
+#include "sim/controlled_plant.h"
+
+namespace hic::sim {
+
+class ArmPlant final : public ControlledPlant {
+ public:
+  explicit ArmPlant(const scenario::Scenario& scenario);
+
+  int state_size() const override { return 8; }
+  bool derivative(double t, const double* y, double* ydot) const override;
+  int root_count() const override;
+  void roots(double t, const double* y, double* g) const override;
+  bool on_roots(double t, double* y, const int* directions) override;
+
+  int axes() const override { return 2; }
+  void initial_state(double* y) const override;
+  void measure(double t, const double* y, Sensors& out) const override;
+  void actuate(double t, const double* y, const double* a, const Sensors& measured) override;
+  std::vector<std::string> extra_columns() const override;
+  void extra_values(double t, const double* y, double* out) const override;
+  void extra_symbols(const double* y, double* q) const override;
+  std::string mode_name() const override;
+  std::vector<std::pair<std::string, double>> final_values(const double* y) const override;
+  std::vector<std::string> warnings() const override;
+
+ private:
+  Eigen::Vector2d spring_force(const double* y) const;  // F, N
+  model::TipLoad tip_load(const double* y) const;
+
+  model::ArmParameters arm_, controller_;
+  scenario::ToolSpec tool_;
+  std::optional<model::SurfaceParameters> surface_;
+  std::optional<std::vector<double>> torque_limit_;
+  model::ContactMode mode_;
+  Eigen::Vector2d u_ = Eigen::Vector2d::Zero();  // N m, N: held joint actuation
+  Eigen::Vector2d x0_, v0_;
+  long saturated_samples_ = 0;
+};
+
+}  // namespace hic::sim

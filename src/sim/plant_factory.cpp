@@ -1,0 +1,14 @@
+#include "sim/plant_factory.h"
+
+#include "sim/arm_plant.h"
+#include "sim/port_plant.h"
+
+namespace hic::sim {
+
+std::unique_ptr<ControlledPlant> make_plant(const scenario::Scenario& scenario,
+                                            expr::SymbolTable& symbols) {
+  if (scenario.is_port()) return std::make_unique<PortPlant>(scenario, symbols);
+  return std::make_unique<ArmPlant>(scenario);
+}
+
+}  // namespace hic::sim

@@ -1,0 +1,3 @@
+hic_add_gtest(NAME test_analysis_trace_diff
+  SOURCES test_trace_reader.cpp test_trace_diff.cpp test_diff_report_format.cpp
+  LIBS hic_analysis hic_io)

@@ -1,0 +1,3 @@
+add_subdirectory(diff)
+add_subdirectory(check_duality)
+add_subdirectory(validate)

@@ -1,0 +1,353 @@
+#include "io/trace_writer.h"
+
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <charconv>
+#include <cmath>
+#include <csignal>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <sstream>
+
+#include "alloc_counter.h"
+#include "common/error.h"
+
+namespace hic::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::vector<std::string> split(const std::string& line, char by) {
+  std::vector<std::string> out;
+  std::string field;
+  std::istringstream in(line);
+  while (std::getline(in, field, by)) out.push_back(field);
+  if (!line.empty() && line.back() == by) out.emplace_back();
+  return out;
+}
+
+// A minimal independent reader: lines, commas, std::from_chars.
+struct Parsed {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+};
+Parsed parse(const std::string& text) {
+  Parsed out;
+  std::vector<std::string> lines = split(text, '\n');
+  EXPECT_FALSE(lines.empty());
+  EXPECT_EQ(lines.back(), "") << "the file must end with a newline";
+  lines.pop_back();
+  out.header = split(lines.front(), ',');
+  for (std::size_t i = 1; i < lines.size(); ++i) out.rows.push_back(split(lines[i], ','));
+  return out;
+}
+
+double number(const std::string& field) {
+  double value = 0.0;
+  const auto result = std::from_chars(field.data(), field.data() + field.size(), value);
+  EXPECT_EQ(result.ec, std::errc()) << field;
+  EXPECT_EQ(result.ptr, field.data() + field.size()) << field;
+  return value;
+}
+
+std::vector<std::string> entries(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+class TraceWriterTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    char pattern[] = "/tmp/hic-trace-writer-XXXXXX";
+    ASSERT_NE(::mkdtemp(pattern), nullptr);
+    dir_ = pattern;
+  }
+  void TearDown() override {
+    std::error_code ignored;
+    fs::remove_all(dir_, ignored);
+  }
+  std::string file(const std::string& name) const { return (dir_ / name).string(); }
+  fs::path dir_;
+};
+
+TEST_F(TraceWriterTest, RoundTripIsExactToTheBit) {
+  const std::vector<std::string> columns{"x1", "v1", "a1", "F1"};
+  std::mt19937_64 random(987654321);
+  std::vector<double> special{0.0,
+                              -0.0,
+                              std::numeric_limits<double>::denorm_min(),
+                              -std::numeric_limits<double>::min(),
+                              std::numeric_limits<double>::max(),
+                              std::numeric_limits<double>::lowest(),
+                              std::numeric_limits<double>::infinity(),
+                              -std::numeric_limits<double>::infinity(),
+                              std::numeric_limits<double>::quiet_NaN(),
+                              -std::numeric_limits<double>::quiet_NaN(),
+                              0.1,
+                              1e-300,
+                              123456789.0};
+  // Enough rows to pass through the 1 MiB buffer several times.
+  constexpr int kRows = 60000;
+  std::vector<std::vector<double>> written;
+  {
+    TraceWriter writer(file("trace.csv"), columns);
+    for (int r = 0; r < kRows; ++r) {
+      std::vector<double> row(columns.size() + 1);
+      for (auto& v : row) {
+        const std::uint64_t bits = random();
+        v = (bits % 17 == 0) ? special[bits % special.size()] : std::bit_cast<double>(bits);
+      }
+      writer.row(row[0], r % 2 ? "approach" : "insert", row.data() + 1);
+      written.push_back(row);
+    }
+    EXPECT_EQ(writer.rows(), static_cast<std::size_t>(kRows));
+    writer.finish();
+  }
+  const Parsed parsed = parse(slurp(file("trace.csv")));
+  EXPECT_EQ(parsed.header, (std::vector<std::string>{"t", "stage", "x1", "v1", "a1", "F1"}));
+  ASSERT_EQ(parsed.rows.size(), written.size());
+  for (int r = 0; r < kRows; ++r) {
+    const auto& fields = parsed.rows[r];
+    ASSERT_EQ(fields.size(), 6u) << "row " << r;
+    EXPECT_EQ(fields[1], r % 2 ? "approach" : "insert");
+    for (std::size_t c = 0; c < written[r].size(); ++c) {
+      const std::string& field = fields[c == 0 ? 0 : c + 1];
+      const double expected = written[r][c];
+      const double read = number(field);
+      if (std::isnan(expected)) {
+        EXPECT_EQ(field, "nan");
+      } else {
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(read), std::bit_cast<std::uint64_t>(expected))
+            << "row " << r << " field '" << field << "'";
+      }
+    }
+  }
+}
+
+TEST_F(TraceWriterTest, NumbersAreShortestAndSpecialValuesSpelledOut) {
+  {
+    TraceWriter writer(file("s.csv"), {"a", "b", "c", "d"});
+    const double values[] = {std::numeric_limits<double>::infinity(),
+                             -std::numeric_limits<double>::infinity(),
+                             -std::numeric_limits<double>::quiet_NaN(), 1e-5};
+    writer.row(0.1, "s", values);
+    writer.finish();
+  }
+  EXPECT_EQ(slurp(file("s.csv")), "t,stage,a,b,c,d\n0.1,s,inf,-inf,nan,1e-05\n");
+}
+
+TEST_F(TraceWriterTest, NothingUnderTheFinalNameUntilFinish) {
+  TraceWriter writer(file("run.csv"), {"x1"});
+  const double x = 1.0;
+  writer.row(0.0, "a", &x);
+  EXPECT_FALSE(fs::exists(file("run.csv")));
+  EXPECT_TRUE(fs::exists(writer.temp_path()));
+  EXPECT_EQ(fs::path(writer.temp_path()).parent_path(), dir_);
+  EXPECT_EQ(writer.final_path(), file("run.csv"));
+  writer.finish();
+  EXPECT_EQ(entries(dir_), std::vector<std::string>{"run.csv"});
+  EXPECT_EQ(writer.final_path(), file("run.csv"));
+  EXPECT_EQ(slurp(file("run.csv")), "t,stage,x1\n0,a,1\n");
+}
+
+TEST_F(TraceWriterTest, AnExistingFileIsKeptUntilFinish) {
+  { std::ofstream(file("run.csv")) << "old\n"; }
+  TraceWriter writer(file("run.csv"), {"x1"});
+  const double x = 2.5;
+  writer.row(1.0, "a", &x);
+  EXPECT_EQ(slurp(file("run.csv")), "old\n");
+  writer.finish();
+  EXPECT_EQ(slurp(file("run.csv")), "t,stage,x1\n1,a,2.5\n");
+  EXPECT_EQ(entries(dir_), std::vector<std::string>{"run.csv"});
+}
+
+TEST_F(TraceWriterTest, IncompleteRunKeepsItsDataUnderAnotherName) {
+  { std::ofstream(file("run.csv")) << "old\n"; }
+  TraceWriter writer(file("run.csv"), {"x1"});
+  const double x = 3.0;
+  writer.row(0.5, "a", &x);
+  writer.finish_incomplete();
+  EXPECT_EQ(writer.final_path(), file("run.csv.incomplete"));
+  EXPECT_EQ(slurp(file("run.csv")), "old\n");
+  EXPECT_EQ(slurp(file("run.csv.incomplete")), "t,stage,x1\n0.5,a,3\n");
+  EXPECT_EQ(entries(dir_), (std::vector<std::string>{"run.csv", "run.csv.incomplete"}));
+}
+
+TEST_F(TraceWriterTest, DestructorWithoutFinishMarksTheRunIncomplete) {
+  {
+    TraceWriter writer(file("run.csv"), {"x1"});
+    const double x = 4.0;
+    writer.row(0.0, "a", &x);
+  }
+  EXPECT_EQ(entries(dir_), std::vector<std::string>{"run.csv.incomplete"});
+  EXPECT_EQ(slurp(file("run.csv.incomplete")), "t,stage,x1\n0,a,4\n");
+}
+
+TEST_F(TraceWriterTest, RowsDoNotAllocate) {
+  TraceWriter writer(file("run.csv"), {"x1", "x2", "x3"});
+  const double values[] = {0.1, -2.0 / 3.0, 1e300};
+  const auto count = test::allocations_during([&] {
+    for (int i = 0; i < 100000; ++i) writer.row(i * 1e-3, "contact", values);  // > 1 MiB
+  });
+  EXPECT_EQ(count, 0u);
+  writer.finish();
+}
+
+TEST_F(TraceWriterTest, BadColumnsAndStageNamesAreInputErrors) {
+  EXPECT_THROW(TraceWriter(file("a.csv"), {"x1", "x1"}), InputError);
+  EXPECT_THROW(TraceWriter(file("a.csv"), {"t"}), InputError);
+  EXPECT_THROW(TraceWriter(file("a.csv"), {"a,b"}), InputError);
+  EXPECT_THROW(TraceWriter(file("a.csv"), {""}), InputError);
+  TraceWriter writer(file("a.csv"), {"x1"});
+  const double x = 0.0;
+  EXPECT_THROW(writer.row(0.0, "in,sert", &x), InputError);
+  EXPECT_THROW(writer.row(0.0, "in\nsert", &x), InputError);
+}
+
+// --- failures of the machine: hic::IoError naming the path and the reason -----------------
+
+std::string io_error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const IoError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no IoError";
+  return {};
+}
+
+TEST_F(TraceWriterTest, CreateFailureNamesThePath) {
+  { std::ofstream(file("plain")) << "x"; }
+  // A directory component that is a file: ENOTDIR, whoever runs the test (root included).
+  const std::string path = file("plain/run.csv");
+  const std::string message = io_error_of([&] { TraceWriter(path, {"x1"}); });
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find(std::strerror(ENOTDIR)), std::string::npos) << message;
+
+  const std::string missing = file("no/such/dir/run.csv");
+  EXPECT_NE(io_error_of([&] { TraceWriter(missing, {"x1"}); }).find(std::strerror(ENOENT)),
+            std::string::npos);
+}
+
+TEST_F(TraceWriterTest, ReadOnlyDirectory) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root writes into read-only directories";
+  fs::create_directory(dir_ / "ro");
+  fs::permissions(dir_ / "ro", fs::perms::owner_read | fs::perms::owner_exec);
+  const std::string message = io_error_of([&] { TraceWriter(file("ro/run.csv"), {"x1"}); });
+  EXPECT_NE(message.find(std::strerror(EACCES)), std::string::npos) << message;
+  fs::permissions(dir_ / "ro", fs::perms::owner_all);
+}
+
+TEST_F(TraceWriterTest, PathThatIsADirectoryFailsBeforeTheRun) {
+  fs::create_directory(dir_ / "out");
+  const std::string message = io_error_of([&] { TraceWriter(file("out"), {"x1"}); });
+  EXPECT_NE(message.find(std::strerror(EISDIR)), std::string::npos) << message;
+}
+
+TEST_F(TraceWriterTest, RenameFailureKeepsTheDataAsIncomplete) {
+  auto writer = std::make_unique<TraceWriter>(file("out"), std::vector<std::string>{"x1"});
+  const double x = 1.0;
+  writer->row(0.0, "a", &x);
+  fs::create_directory(dir_ / "out");  // appears during the run; not empty, so rename fails
+  { std::ofstream(dir_ / "out" / "keep") << "x"; }
+  const std::string message = io_error_of([&] { writer->finish(); });
+  EXPECT_NE(message.find("rename"), std::string::npos) << message;
+  EXPECT_NE(message.find(file("out")), std::string::npos) << message;
+  writer.reset();
+  EXPECT_EQ(slurp(file("out.incomplete")), "t,stage,x1\n0,a,1\n");
+}
+
+// A full disk, for a regular file: RLIMIT_FSIZE makes write(2) fail with EFBIG exactly as
+// ENOSPC would (SIGXFSZ ignored), without root and without filling a real disk.
+TEST_F(TraceWriterTest, WriteFailureRaisesIoErrorAndKeepsWhatWasWritten) {
+  struct sigaction ignore {
+  }, previous{};
+  ignore.sa_handler = SIG_IGN;
+  ASSERT_EQ(::sigaction(SIGXFSZ, &ignore, &previous), 0);
+  rlimit saved{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
+  rlimit small = saved;
+  small.rlim_cur = 100000;  // bytes
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  std::string message;
+  {
+    TraceWriter writer(file("full.csv"), {"x1", "x2"});
+    const double values[] = {1.0 / 3.0, 2.0 / 3.0};
+    message = io_error_of([&] {
+      for (int i = 0; i < 200000; ++i) writer.row(i * 1e-3, "a", values);
+      writer.finish();
+    });
+  }
+  ::setrlimit(RLIMIT_FSIZE, &saved);
+  ::sigaction(SIGXFSZ, &previous, nullptr);
+  EXPECT_NE(message.find("cannot write trace"), std::string::npos) << message;
+  EXPECT_NE(message.find(std::strerror(EFBIG)), std::string::npos) << message;
+  EXPECT_NE(message.find(file("full.csv")), std::string::npos) << message;
+  EXPECT_FALSE(fs::exists(file("full.csv")));
+  EXPECT_EQ(fs::file_size(file("full.csv.incomplete")), 100000u);
+}
+
+// Standard output on a full device: /dev/full answers every write with ENOSPC.
+TEST_F(TraceWriterTest, StdoutToAFullDevice) {
+  const int full = ::open("/dev/full", O_WRONLY);
+  if (full < 0) GTEST_SKIP() << "no /dev/full";
+  std::fflush(stdout);
+  const int saved = ::dup(STDOUT_FILENO);
+  ASSERT_GE(saved, 0);
+  ASSERT_GE(::dup2(full, STDOUT_FILENO), 0);
+  std::string message;
+  {
+    TraceWriter writer("-", {"x1"});
+    EXPECT_EQ(writer.temp_path(), "");
+    const double x = 1.0;
+    writer.row(0.0, "a", &x);
+    message = io_error_of([&] { writer.finish(); });
+  }
+  ::dup2(saved, STDOUT_FILENO);
+  ::close(saved);
+  ::close(full);
+  EXPECT_NE(message.find("standard output"), std::string::npos) << message;
+  EXPECT_NE(message.find(std::strerror(ENOSPC)), std::string::npos) << message;
+  EXPECT_TRUE(entries(dir_).empty());
+}
+
+TEST_F(TraceWriterTest, StdoutGetsTheSameBytes) {
+  char pattern[] = "/tmp/hic-trace-stdout-XXXXXX";
+  const int capture = ::mkstemp(pattern);
+  ASSERT_GE(capture, 0);
+  std::fflush(stdout);
+  const int saved = ::dup(STDOUT_FILENO);
+  ::dup2(capture, STDOUT_FILENO);
+  {
+    TraceWriter writer("-", {"x1"});
+    const double x = -0.25;
+    writer.row(2.0, "b", &x);
+    writer.finish();
+    EXPECT_EQ(writer.final_path(), "-");
+  }
+  ::dup2(saved, STDOUT_FILENO);
+  ::close(saved);
+  ::close(capture);
+  EXPECT_EQ(slurp(pattern), "t,stage,x1\n2,b,-0.25\n");
+  fs::remove(pattern);
+}
+
+}  // namespace
+}  // namespace hic::io

@@ -1,0 +1,2 @@
+hic_add_gtest(NAME test_model_arm SOURCES revolute_prismatic_arm_test.cpp LIBS hic_model)
+hic_add_gtest(NAME test_model_surface SOURCES surface_with_hole_test.cpp LIBS hic_model)
