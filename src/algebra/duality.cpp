@@ -138,7 +138,9 @@ DualityResult check_duality(const Rational& Ze, const Rational& Zm, ControlMode 
     // e = lim_{s->0} -Ze/(Zm+Ze) (eq. 7) or -Zm/(Zm+Ze) (eq. 9), as a limit of the reduced
     // function so that Ze(0) = Zm(0) = inf still gives a finite number.
     const Rational& own = mode == ControlMode::Position ? Ze : Zm;
-    result.steady_state_error = limit_value(((-own) / sum).reduced().limit_at_zero());
+    // Not reduced(): cancelling by root matching perturbs coefficients, and the limit reads
+    // the lowest-order coefficients directly, so an exact zero (Ze(0) = 0) stays exact.
+    result.steady_state_error = limit_value(((-own) / sum).limit_at_zero());
   }
 
   if (!result.dual) {

@@ -1,5 +1,11 @@
-target_link_libraries(hic_analysis PUBLIC hic_algebra hic_scenario hic_io)
+target_link_libraries(hic_analysis PUBLIC hic_algebra hic_scenario hic_io hic_sim hic_model)
 target_sources(hic_analysis PRIVATE
   trace_diff.cpp
   diff_report_format.cpp
+  closed_loop.cpp
+  sampled_data.cpp
+  frequency_response.cpp
+  analysis_report.cpp
+  plot.cpp
+  plot_figures.cpp
 )

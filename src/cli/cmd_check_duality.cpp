@@ -13,6 +13,7 @@
 #include "algebra/duality.h"
 #include "algebra/impedance_parser.h"
 #include "algebra/polynomial.h"
+#include "analysis/sampled_data.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
 #include "cli/guarded.h"
@@ -41,6 +42,10 @@ struct Check {
   Rational manipulator;
   DualityResult result;
   std::string reason;  // result.reason, placed: "stage 'push', axis 1: ..."
+  // At the scenario's controller rate, with the realisation the simulator uses (docs/analysis.md);
+  // none for the command-line form, which has no rate.
+  std::optional<analysis::SampledDataResult> sampled;
+  bool ok() const { return result.ok() && (!sampled || sampled->ok()); }
 };
 
 scenario::ParameterMap parse_parameters(const std::vector<std::string>& assignments) {
@@ -64,7 +69,8 @@ Check make_check(std::optional<std::string> stage, int axis, std::string environ
               std::move(environment),
               std::move(manipulator),
               {},
-              ""};
+              "",
+              std::nullopt};
   check.result = check_duality(check.environment, check.manipulator, mode);
   if (!check.result.reason.empty()) {
     const std::string where =
@@ -83,6 +89,17 @@ std::vector<Check> checks_of_scenario(const CheckDualityOptions& options) {
       checks.push_back(make_check(stage.name, static_cast<int>(i) + 1, axis.environment.text,
                                   axis.environment.Z, axis.manipulator.text, axis.manipulator.Z,
                                   axis.mode));
+    }
+  }
+  // scenario_ports comes in the same stage-major order as the checks above.
+  const auto ports = analysis::scenario_ports(scenario);
+  for (std::size_t k = 0; k < checks.size() && k < ports.size(); ++k) {
+    Check& c = checks[k];
+    if (!c.result.realizable) continue;
+    c.sampled = analysis::sampled_data_stability(ports[k].port);
+    if (!c.sampled->ok()) {
+      const std::string where = "stage '" + *c.stage + "', axis " + std::to_string(c.axis) + ": ";
+      c.reason += (c.reason.empty() ? where : "; ") + c.sampled->message;
     }
   }
   return checks;
@@ -136,6 +153,13 @@ nlohmann::json to_json(const std::vector<Check>& checks, bool ok) {
         {"closed_loop_stable", r.closed_loop_stable},
         {"steady_state_error", error},
         {"reason", c.reason},
+        {"sampled_data", c.sampled
+                             ? nlohmann::json{{"verdict", analysis::to_string(c.sampled->verdict)},
+                                              {"stable", c.sampled->ok()},
+                                              {"sample_rate", c.sampled->sample_rate},
+                                              {"spectral_radius", c.sampled->spectral_radius},
+                                              {"message", c.sampled->message}}
+                             : nlohmann::json(nullptr)},
         {"poles", poles},
     });
   }
@@ -152,15 +176,21 @@ std::string error_text(const DualityResult& r) {
 }
 
 void print_table(const std::vector<Check>& checks, bool ok, std::ostream& out) {
+  if (checks.empty()) {
+    out << "nothing to check: no stage sets a hybrid impedance controller's axes "
+           "(joint-space controller)\n";
+    return;
+  }
   std::vector<std::vector<std::string>> rows = {{"stage", "axis", "mode", "environment Ze", "class",
                                                  "manipulator Zm", "class", "dual", "realizable",
-                                                 "stable", "step error"}};
+                                                 "stable", "step error", "sampled"}};
   for (const auto& c : checks) {
     const auto& r = c.result;
     rows.push_back({c.stage.value_or("-"), std::to_string(c.axis), to_string(r.mode),
                     c.environment_text, to_string(r.environment_class), c.manipulator_text,
                     to_string(r.manipulator_class), yes_no(r.dual), yes_no(r.realizable),
-                    yes_no(r.closed_loop_stable), error_text(r)});
+                    yes_no(r.closed_loop_stable), error_text(r),
+                    c.sampled ? yes_no(c.sampled->ok()) : "-"});
   }
   std::vector<std::size_t> width(rows.front().size(), 0);
   for (const auto& row : rows) {
@@ -176,13 +206,14 @@ void print_table(const std::vector<Check>& checks, bool ok, std::ostream& out) {
   }
   std::size_t failed = 0;
   for (const auto& c : checks) {
-    if (c.result.ok()) continue;
+    if (c.ok()) continue;
     ++failed;
     out << "FAIL " << c.reason << '\n';
   }
   if (ok) {
     out << "ok: " << checks.size() << (checks.size() == 1 ? " check" : " checks")
-        << ": dual, realizable, closed loop stable\n";
+        << ": dual, realizable, closed loop stable"
+        << (checks.front().sampled ? ", stable at the sample rate" : "") << '\n';
   } else {
     out << "FAILED: " << failed << " of " << checks.size() << " checks\n";
   }
@@ -196,7 +227,7 @@ int run_check_duality(const CheckDualityOptions& options) {
   }
   const auto checks = from_file ? checks_of_scenario(options) : checks_of_options(options);
   bool ok = true;
-  for (const auto& c : checks) ok = ok && c.result.ok();
+  for (const auto& c : checks) ok = ok && c.ok();
   if (options.json) {
     std::cout << to_json(checks, ok).dump(2) << '\n';
   } else {

@@ -19,7 +19,7 @@ struct RunOptions {
   std::string scenario;  // empty: the built-in default (peg-in-the-hole)
   std::string output;    // empty: <scenario name>.csv; "-": stdout
   bool no_trace = false;
-  int every = 0;         // 0: the scenario's output.every
+  int every = 0;  // 0: the scenario's output.every
   std::vector<std::string> params;
   bool json = false;
 };
@@ -73,8 +73,8 @@ int run_scenario(const RunOptions& o) {
     io::print_run_report(out, summary, context);
   }
   if (!summary.outcome.ok()) {
-    std::cerr << "hic-sim: run failed: " << sim::to_string(summary.outcome.status) << " at t = "
-              << summary.outcome.time << " s in stage '" << summary.outcome.stage
+    std::cerr << "hic-sim: run failed: " << sim::to_string(summary.outcome.status)
+              << " at t = " << summary.outcome.time << " s in stage '" << summary.outcome.stage
               << "': " << summary.outcome.message << '\n';
     return kExitFailed;
   }
@@ -103,7 +103,8 @@ void setup_run(CLI::App& app, int& exit_code) {
       "Exit status: 0 completed, 1 the run failed (timeout, divergence, solver),\n"
       "2 invalid scenario or option, 3 the trace could not be written.\n"
       "A failed run keeps its trace as FILE.incomplete.");
-  sub->callback([options, &exit_code]() { exit_code = guarded([&] { return run_scenario(*options); }); });
+  sub->callback(
+      [options, &exit_code]() { exit_code = guarded([&] { return run_scenario(*options); }); });
 }
 
 }  // namespace hic::cli

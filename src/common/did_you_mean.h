@@ -24,14 +24,15 @@ inline std::size_t edit_distance(std::string_view a, std::string_view b) {
 }
 
 // The nearest candidate within a distance that grows with the word's length
-// (1 for short names, up to a third of the length), or "" when none is near.
+// (1 for short names, up to a third of the length), or "" when none is near. A suggestion
+// must keep at least one character of the word: 'M' is not a misspelling of 's'.
 inline std::string nearest_name(std::string_view word, const std::vector<std::string>& candidates) {
   const std::size_t limit = std::max<std::size_t>(1, word.size() / 3);
   std::string best;
   std::size_t best_distance = limit + 1;
   for (const auto& c : candidates) {
     const std::size_t d = edit_distance(word, c);
-    if (d < best_distance) {
+    if (d < best_distance && d < word.size()) {
       best_distance = d;
       best = c;
     }

@@ -14,9 +14,9 @@
 namespace hic {
 
 struct Location {
-  std::string file;            // empty when the input did not come from a file
-  std::string pointer;         // JSON pointer (RFC 6901) of the bad value, e.g. /stages/0/axes/1
-  std::optional<int> column;   // 1-based column inside an expression string
+  std::string file;           // empty when the input did not come from a file
+  std::string pointer;        // JSON pointer (RFC 6901) of the bad value, e.g. /stages/0/axes/1
+  std::optional<int> column;  // 1-based column inside an expression string
 };
 
 inline std::string format_location(const Location& where) {

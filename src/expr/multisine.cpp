@@ -52,6 +52,20 @@ double Multisine::d2(double tau) const {
   return amplitude * sum;
 }
 
+void Multisine::evaluate(double tau, double& value, double& rate, double& curvature) const {
+  double v = 0.0, d = 0.0, c = 0.0;
+  for (std::size_t k = 0; k < omega.size(); ++k) {
+    const double angle = omega[k] * tau + phase[k];
+    const double sine = std::sin(angle), cosine = std::cos(angle);  // one sincos per component
+    v += sine;
+    d += omega[k] * cosine;
+    c -= omega[k] * omega[k] * sine;
+  }
+  value = amplitude * v;
+  rate = amplitude * d;
+  curvature = amplitude * c;
+}
+
 double Multisine::integral(double tau) const {
   double sum = 0.0;
   for (std::size_t k = 0; k < omega.size(); ++k) {

@@ -37,6 +37,8 @@ struct Multisine {
   double value(double tau) const;
   double d1(double tau) const;  // d/dtau, units per s
   double d2(double tau) const;  // units per s^2
+  // value, d1 and d2 together: the sines are computed once, not three times.
+  void evaluate(double tau, double& value, double& rate, double& curvature) const;
   // Integral of the value from 0 to tau, units s.
   double integral(double tau) const;
 };

@@ -1,5 +1,5 @@
-#include <algorithm>
 #include "expr/signal.h"
+#include <algorithm>
 
 #include <cmath>
 #include <utility>
@@ -101,8 +101,9 @@ class NoiseSignal final : public SignalFunction {
  public:
   NoiseSignal(Clock clock, Multisine noise) : SignalFunction(clock), noise_(std::move(noise)) {}
   SignalSample at(double t, double ts) const override {
-    const double tau = clock_time(t, ts);
-    return {noise_.value(tau), noise_.d1(tau), noise_.d2(tau)};
+    SignalSample s;
+    noise_.evaluate(clock_time(t, ts), s.value, s.d1, s.d2);
+    return s;
   }
   std::optional<double> integral(double t, double ts) const override {
     return noise_.integral(clock_time(t, ts));

@@ -1,6 +1,5 @@
 target_link_libraries(hic_io PUBLIC hic_scenario hic_algebra hic_expr hic_sim nlohmann_json::nlohmann_json valijson)
 target_sources(hic_io PRIVATE
-  placeholder_io.cpp
   trace_reader.cpp
   trace_writer.cpp
   run_report.cpp
@@ -12,6 +11,7 @@ target_sources(hic_io PRIVATE
   scenario_loader_values.cpp
   scenario_loader_plant.cpp
   scenario_loader_stages.cpp
+  scenario_loader_joint_controller.cpp
 )
 
 # The scenario schema is embedded in the program (io/schema_validator.cpp) so that hic-sim

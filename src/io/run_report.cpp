@@ -8,7 +8,9 @@ namespace hic::io {
 namespace {
 
 // JSON has no NaN: a value that does not apply (a position command on a force axis) is null.
-nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+nlohmann::json number(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
 
 std::string fixed(double v, int digits = 6) {
   if (!std::isfinite(v)) return "-";
@@ -18,8 +20,8 @@ std::string fixed(double v, int digits = 6) {
 }
 
 nlohmann::json axis_json(const sim::AxisFinal& a, int index) {
-  nlohmann::json j{{"axis", index}, {"mode", a.mode},     {"x", number(a.x)},
-                   {"v", number(a.v)}, {"F", number(a.F)}, {"xm", number(a.xm)},
+  nlohmann::json j{{"axis", index},      {"mode", a.mode},    {"x", number(a.x)},
+                   {"v", number(a.v)},   {"F", number(a.F)},  {"xm", number(a.xm)},
                    {"vm", number(a.vm)}, {"Fm", number(a.Fm)}};
   if (a.mode == "position") {
     j["velocity_error"] = number(a.velocity_error);
@@ -28,6 +30,33 @@ nlohmann::json axis_json(const sim::AxisFinal& a, int index) {
     j["force_error"] = number(a.force_error);
   }
   return j;
+}
+
+// Joint-space controllers: tracking error and chattering per joint (docs/vsmfc.md).
+nlohmann::json joint_json(const sim::JointSummary& j, int index) {
+  return {{"joint", index},
+          {"rms_error", number(j.rms_error)},
+          {"max_error", number(j.max_error)},
+          {"final_error", number(j.final_error)},
+          {"control_total_variation", number(j.control_total_variation)},
+          {"switching_rate", number(j.switching_rate)},
+          {"reaching_time", number(j.reaching_time)},
+          {"max_s_after_reaching", number(j.max_s_after_reaching)},
+          {"band", number(j.band)}};
+}
+
+void print_joint(std::ostream& out, const sim::JointSummary& j, std::size_t i) {
+  const char* unit = i == 0 ? "rad" : "m";
+  const char* torque = i == 0 ? "N m" : "N";
+  out << "joint " << i + 1 << "   e = qr - q: RMS " << fixed(j.rms_error) << " " << unit << ", max "
+      << fixed(j.max_error) << " " << unit << ", final " << fixed(j.final_error) << " " << unit
+      << "; control total variation " << fixed(j.control_total_variation) << " " << torque;
+  if (std::isfinite(j.switching_rate)) {
+    out << "; switching " << fixed(j.switching_rate) << " Hz, reached at " << fixed(j.reaching_time)
+        << " s, max |s| after " << fixed(j.max_s_after_reaching) << " (band " << fixed(j.band)
+        << ")";
+  }
+  out << '\n';
 }
 
 }  // namespace
@@ -43,10 +72,18 @@ nlohmann::json run_report_json(const sim::RunSummary& s, const RunContext& c) {
   j["stages"] = nlohmann::json::array();
   for (const auto& e : s.stages) j["stages"].push_back({{"name", e.name}, {"entered", e.time}});
   j["mode_events"] = nlohmann::json::array();
-  for (const auto& e : s.mode_events) j["mode_events"].push_back({{"time", e.time}, {"mode", e.mode}});
+  for (const auto& e : s.mode_events)
+    j["mode_events"].push_back({{"time", e.time}, {"mode", e.mode}});
   j["axes"] = nlohmann::json::array();
   for (std::size_t i = 0; i < s.axes.size(); ++i) {
     j["axes"].push_back(axis_json(s.axes[i], static_cast<int>(i) + 1));
+  }
+  j["controller"] = s.controller;
+  if (!s.joints.empty()) {
+    j["joints"] = nlohmann::json::array();
+    for (std::size_t i = 0; i < s.joints.size(); ++i) {
+      j["joints"].push_back(joint_json(s.joints[i], static_cast<int>(i) + 1));
+    }
   }
   j["plant"] = nlohmann::json::object();
   for (const auto& [name, value] : s.plant_values) j["plant"][name] = number(value);
@@ -70,12 +107,14 @@ void print_run_report(std::ostream& out, const sim::RunSummary& s, const RunCont
   if (!c.scenario_file.empty()) out << " (" << c.scenario_file << ")";
   out << "\noutcome   " << sim::to_string(s.outcome.status) << " at t = " << fixed(s.outcome.time)
       << " s in stage '" << s.outcome.stage << "': " << s.outcome.message << '\n';
-  for (const auto& e : s.stages) out << "stage     " << e.name << " entered at " << fixed(e.time) << " s\n";
-  for (const auto& e : s.mode_events) out << "contact   " << e.mode << " at " << fixed(e.time) << " s\n";
+  for (const auto& e : s.stages)
+    out << "stage     " << e.name << " entered at " << fixed(e.time) << " s\n";
+  for (const auto& e : s.mode_events)
+    out << "contact   " << e.mode << " at " << fixed(e.time) << " s\n";
   for (std::size_t i = 0; i < s.axes.size(); ++i) {
     const auto& a = s.axes[i];
-    out << "axis " << i + 1 << "    " << a.mode << ": x = " << fixed(a.x) << " m, v = " << fixed(a.v)
-        << " m/s, F = " << fixed(a.F) << " N; ";
+    out << "axis " << i + 1 << "    " << a.mode << ": x = " << fixed(a.x)
+        << " m, v = " << fixed(a.v) << " m/s, F = " << fixed(a.F) << " N; ";
     if (a.mode == "position") {
       out << "v - vm = " << fixed(a.velocity_error) << " m/s, x - xm = " << fixed(a.position_error)
           << " m\n";
@@ -83,13 +122,17 @@ void print_run_report(std::ostream& out, const sim::RunSummary& s, const RunCont
       out << "F - Fm = " << fixed(a.force_error) << " N\n";
     }
   }
-  for (const auto& [name, value] : s.plant_values) out << "plant     " << name << " = " << fixed(value) << '\n';
+  if (!s.joints.empty()) out << "control   " << s.controller << '\n';
+  for (std::size_t i = 0; i < s.joints.size(); ++i) print_joint(out, s.joints[i], i);
+  for (const auto& [name, value] : s.plant_values)
+    out << "plant     " << name << " = " << fixed(value) << '\n';
   for (const auto& w : s.warnings) out << "warning   " << w << '\n';
-  out << "solver    " << s.solver.steps << " steps, " << s.solver.rhs_evaluations << " RHS evaluations, "
-      << s.solver.restarts << " restarts, " << s.solver.root_returns << " root returns, "
-      << s.solver.error_test_failures << " error-test failures\n";
-  out << "speed     " << fixed(s.simulated_time) << " s simulated in " << fixed(s.wall_time * 1e3, 4)
-      << " ms: " << fixed(s.real_time_factor(), 4) << "x real time (" << s.samples << " samples)\n";
+  out << "solver    " << s.solver.steps << " steps, " << s.solver.rhs_evaluations
+      << " RHS evaluations, " << s.solver.restarts << " restarts, " << s.solver.root_returns
+      << " root returns, " << s.solver.error_test_failures << " error-test failures\n";
+  out << "speed     " << fixed(s.simulated_time) << " s simulated in "
+      << fixed(s.wall_time * 1e3, 4) << " ms: " << fixed(s.real_time_factor(), 4) << "x real time ("
+      << s.samples << " samples)\n";
   if (!c.trace_path.empty()) {
     out << "trace     " << c.trace_path << (c.trace_complete ? "" : " (incomplete)") << '\n';
   }

@@ -17,7 +17,6 @@ struct RunContext {
 };
 
 nlohmann::json run_report_json(const sim::RunSummary& summary, const RunContext& context);
-void print_run_report(std::ostream& out, const sim::RunSummary& summary,
-                      const RunContext& context);
+void print_run_report(std::ostream& out, const sim::RunSummary& summary, const RunContext& context);
 
 }  // namespace hic::io

@@ -126,7 +126,10 @@ void read_initial(const JsonObject& top, Scenario& scenario) {
 
 void read_settings(const JsonObject& top, Scenario& scenario) {
   const JsonReader& reader = top.reader();
-  if (top.has("controller")) {
+  if (top.has("controller") && detail::is_joint_controller(top.require("controller"))) {
+    detail::read_joint_controller(reader, top.require("controller"), top.pointer("controller"),
+                                  scenario);
+  } else if (top.has("controller")) {
     const JsonObject c(reader, top.require("controller"), top.pointer("controller"),
                        {"type", "sample_rate", "zrem_discretization"}, "the controller");
     c.choice_or("type", {"hic"}, 0);

@@ -29,6 +29,13 @@ scenario::Guard read_guard(const JsonReader& reader, const nlohmann::json& value
 void read_plant(const JsonReader& reader, const nlohmann::json& value, const std::string& pointer,
                 scenario::Scenario& scenario);
 
+// A controller object whose "type" is a joint-space controller ("vsmfc", "computed_torque",
+// or a misspelling of a type other than "hic"): read by read_joint_controller
+// (scenario_loader_joint_controller.cpp). Needs scenario.plant already filled.
+bool is_joint_controller(const nlohmann::json& controller);
+void read_joint_controller(const JsonReader& reader, const nlohmann::json& value,
+                           const std::string& pointer, scenario::Scenario& scenario);
+
 // Needs scenario.parameters, plant and axis count already filled.
 std::vector<scenario::Stage> read_stages(const JsonReader& reader, const nlohmann::json& value,
                                          const std::string& pointer,

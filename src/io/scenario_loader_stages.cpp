@@ -219,6 +219,18 @@ Stage read_stage(const JsonReader& reader, const nlohmann::json& value, const st
   stage.latches = read_latches(object, scenario);
   const auto command_names =
       symbols_for(scenario, &stage, ExpressionContext::Command, stage.latches.size());
+  // A joint-space controller (VSMFC, computed torque) replaces the HIC laws: its stages
+  // only name phases, time them out and end the run, and take no axes.
+  if (scenario.controller.joint_space()) {
+    if (object.has("axes")) {
+      reader.fail(object.pointer("axes"),
+                  "the joint-space controller at " + scenario.controller.pointer +
+                      " replaces the per-axis HIC laws; remove 'axes' from the stage");
+    }
+    stage.transitions = read_transitions(object, stage, index, stage_names, scenario);
+    if (object.has("timeout")) stage.timeout = object.number("timeout", NumberRule::Positive);
+    return stage;
+  }
   const auto& axes = reader.array(object.require("axes"), object.pointer("axes"), 1);
   const auto expected = static_cast<std::size_t>(scenario.axes());
   if (axes.size() != expected) {

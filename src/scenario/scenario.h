@@ -50,17 +50,17 @@ struct NoiseSpec {
 struct Signal {
   enum class Kind { Constant, Step, Ramp, Sine, Noise, Expression, Sum };
   Kind kind = Kind::Constant;
-  double value = 0.0;      // Constant: the value
-  double time = 0.0;       // Step: switching time; Ramp: start time (s)
-  double before = 0.0;     // Step: value before `time`
-  double after = 0.0;      // Step: value from `time` on
-  double slope = 0.0;      // Ramp: units per second, from `time` on
-  double offset = 0.0;     // Ramp: value until `time`; Sine: added constant
-  double amplitude = 0.0;  // Sine
-  double omega = 0.0;      // Sine: rad/s
-  double phase = 0.0;      // Sine: rad; value = offset + amplitude * sin(omega t + phase)
-  NoiseSpec noise;         // Noise
-  std::string expression;  // Expression
+  double value = 0.0;         // Constant: the value
+  double time = 0.0;          // Step: switching time; Ramp: start time (s)
+  double before = 0.0;        // Step: value before `time`
+  double after = 0.0;         // Step: value from `time` on
+  double slope = 0.0;         // Ramp: units per second, from `time` on
+  double offset = 0.0;        // Ramp: value until `time`; Sine: added constant
+  double amplitude = 0.0;     // Sine
+  double omega = 0.0;         // Sine: rad/s
+  double phase = 0.0;         // Sine: rad; value = offset + amplitude * sin(omega t + phase)
+  NoiseSpec noise;            // Noise
+  std::string expression;     // Expression
   std::vector<Signal> terms;  // Sum: the sum of the terms
   std::string pointer;
 };
@@ -77,9 +77,9 @@ struct AxisCommand {
 
 struct AxisStage {
   ControlMode mode = ControlMode::Position;
-  Impedance manipulator;   // Zm (eqs. 16, 22)
-  Impedance environment;   // Ze seen by this axis in this stage (the design model used by
-                           // check-duality; for port plants it is the plant's own Ze)
+  Impedance manipulator;  // Zm (eqs. 16, 22)
+  Impedance environment;  // Ze seen by this axis in this stage (the design model used by
+                          // check-duality; for port plants it is the plant's own Ze)
   AxisCommand command;
   std::string pointer;
 };
@@ -132,14 +132,14 @@ struct Stage {
 // physical mass behind it so that the sampled force cancellation is realistic, in contact
 // with an environment Ze(s) and sources: F = Ze (v - v_e) - F_e  (eqs. 14, 19, 21).
 struct PortEnvironment {
-  Impedance impedance;              // Ze
-  std::optional<Signal> velocity;   // v_e, m/s (absolute time)
-  std::optional<Signal> force;      // F_e, N (absolute time)
+  Impedance impedance;             // Ze
+  std::optional<Signal> velocity;  // v_e, m/s (absolute time)
+  std::optional<Signal> force;     // F_e, N (absolute time)
   std::string pointer;
 };
 
 struct PortPlant {
-  double robot_mass = 1.0;                  // kg
+  double robot_mass = 1.0;                   // kg
   std::vector<PortEnvironment> environment;  // one per axis
 };
 
@@ -159,14 +159,14 @@ struct ToolSpec {
 
 // The surface x1 = surface_x1 (material at larger x1) with a slot (docs/contact-model.md).
 struct SurfaceSpec {
-  double surface_x1 = 0.0;     // m
-  double hole_x2_low = 0.0;    // m
-  double hole_x2_high = 0.0;   // m
-  double depth = 0.0;          // m
-  double stiffness = 0.0;      // N/m
-  double damping = 0.0;        // N s/m
-  double mu = 0.0;             // Coulomb friction coefficient
-  double viscous = 0.0;        // N s/m, along the face
+  double surface_x1 = 0.0;       // m
+  double hole_x2_low = 0.0;      // m
+  double hole_x2_high = 0.0;     // m
+  double depth = 0.0;            // m
+  double stiffness = 0.0;        // N/m
+  double damping = 0.0;          // N s/m
+  double mu = 0.0;               // Coulomb friction coefficient
+  double viscous = 0.0;          // N s/m, along the face
   double stick_stiffness = 0.0;  // N/m, tangential spring while sticking
   double stick_damping = 0.0;    // N s/m
   std::string pointer;
@@ -183,19 +183,77 @@ struct ArmPlant {
   ToolSpec tool;
   std::optional<SurfaceSpec> surface;
   std::optional<std::vector<double>> torque_limit;  // |u1| N m, |u2| N
-  std::optional<Limits2> joint_limits;             // q1 rad, q2 m
+  std::optional<Limits2> joint_limits;              // q1 rad, q2 m
 };
 
 using Plant = std::variant<PortPlant, ArmPlant>;
 
 // --- controller and solver -----------------------------------------------------------------
 
+// --- joint-space tracking controllers (VSMFC, computed torque; docs/vsmfc.md) ---------------
+// Units per joint i: joint 1 rad (torque N m), joint 2 m (force N). "rad|m" below means the
+// joint's own unit.
+
+// One joint of a joint-space tracking controller: the reference model (3a) for that joint,
+//   qr_dd = Ar1 qr + Ar2 qr_d + Br2 r                (from wn, zeta: -wn^2, -2 zeta wn, wn^2)
+// driven by r(t), and the gains of the controller in use.
+struct JointTrackingSpec {
+  double Ar1 = 0.0;                        // 1/s^2 (< 0 for a stable model)
+  double Ar2 = 0.0;                        // 1/s   (< 0)
+  double Br2 = 0.0;                        // 1/s^2
+  Signal r;                                // rad|m, reference input, absolute clock (t, parameters)
+  std::optional<double> initial_position;  // rad|m, qr(0); default: the arm's q(0)
+  double initial_velocity = 0.0;           // rad/s|m/s, qr_d(0)
+  // VSMFC: s = c e + e_d (eq. 6 with G = [C I]), e = qr - q (eq. 5)
+  double c = 0.0;    // 1/s (> 0): the sliding dynamics e_d = -c e
+  double eta = 0.0;  // rad/s^2|m/s^2 (> 0): reaching rate, s ds/dt <= -eta |s|
+  double phi = 0.0;  // rad/s|m/s (>= 0): boundary-layer width in s; 0 = pure switching
+  // computed torque: qdd_cmd = qr_dd + Kd e_d + Kp e
+  double Kp = 0.0;  // 1/s^2
+  double Kd = 0.0;  // 1/s
+  std::string pointer;
+};
+
+// Element-wise bounds, over the task's range, of the terms of the plant (1)
+//   J(q) qdd = G(q) g + F(q, qd) + u
+// (for the arm: J = M(q), G g = -gravity(q), F = -C(q, qd) plus any unmodelled torque,
+// such as the tool's spring).
+struct JointBounds {
+  double J_low[2][2] = {{0.0, 0.0}, {0.0, 0.0}};  // kg m^2 (1,1), kg m (1,2 / 2,1), kg (2,2)
+  double J_high[2][2] = {{0.0, 0.0}, {0.0, 0.0}};
+  double gravity_low[2] = {0.0, 0.0};  // N m, N: bounds of G(q) g
+  double gravity_high[2] = {0.0, 0.0};
+  double F_low[2] = {0.0, 0.0};  // N m, N: bounds of F(q, qd)
+  double F_high[2] = {0.0, 0.0};
+  std::string pointer;
+};
+
+// Plant-parameter and state ranges from which hic-sim derives JointBounds for the arm
+// (docs/vsmfc.md, "Bounds from a parameter range").
+struct ArmRange {
+  double I1[2] = {0.0, 0.0};           // kg m^2, [low, high]
+  double m2[2] = {0.0, 0.0};           // kg
+  double q1[2] = {0.0, 0.0};           // rad, the task's range of q1
+  double q2[2] = {0.0, 0.0};           // m, the task's range of q2
+  double qd_max[2] = {0.0, 0.0};       // rad/s, m/s: |q1d|, |q2d| bounds over the task
+  double disturbance[2] = {0.0, 0.0};  // N m, N: bound of unmodelled joint torques (tool)
+  double g = 9.81;                     // m/s^2
+  std::string pointer;
+};
+
 struct ControllerSpec {
-  enum class Kind { Hic };
+  enum class Kind { Hic, Vsmfc, ComputedTorque };
   enum class Discretization { Zoh, Tustin };
   Kind kind = Kind::Hic;
-  double sample_rate = 1000.0;  // Hz
+  double sample_rate = 1000.0;                   // Hz
   Discretization zrem = Discretization::Tustin;  // how Zrem becomes a discrete filter
+  // Vsmfc and ComputedTorque (revolute-prismatic arm only): one entry per joint.
+  std::vector<JointTrackingSpec> joints;
+  // Vsmfc: the bounds, given or derived from `range` (exactly one of the two in the file).
+  std::optional<JointBounds> bounds;
+  std::optional<ArmRange> range;
+  std::string pointer;  // of the controller object
+  bool joint_space() const { return kind != Kind::Hic; }
 };
 
 struct SolverSpec {

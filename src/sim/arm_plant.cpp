@@ -8,17 +8,27 @@
 namespace hic::sim {
 namespace {
 
-model::ArmParameters to_model(const scenario::ArmModelParameters& p) { return {p.I1, p.m2, p.g}; }
+model::ArmParameters to_model(const scenario::ArmModelParameters& p) {
+  return {p.I1, p.m2, p.g};
+}
 
 model::SurfaceParameters to_model(const scenario::SurfaceSpec& s) {
-  return {s.surface_x1, s.hole_x2_low, s.hole_x2_high, s.depth,          s.stiffness,
+  return {s.surface_x1, s.hole_x2_low, s.hole_x2_high, s.depth,           s.stiffness,
           s.damping,    s.mu,          s.viscous,      s.stick_stiffness, s.stick_damping};
 }
 
-Eigen::Vector2d q_of(const double* y) { return {y[0], y[1]}; }
-Eigen::Vector2d qd_of(const double* y) { return {y[2], y[3]}; }
-Eigen::Vector2d p_of(const double* y) { return {y[4], y[5]}; }
-Eigen::Vector2d pd_of(const double* y) { return {y[6], y[7]}; }
+Eigen::Vector2d q_of(const double* y) {
+  return {y[0], y[1]};
+}
+Eigen::Vector2d qd_of(const double* y) {
+  return {y[2], y[3]};
+}
+Eigen::Vector2d p_of(const double* y) {
+  return {y[4], y[5]};
+}
+Eigen::Vector2d pd_of(const double* y) {
+  return {y[6], y[7]};
+}
 
 }  // namespace
 
@@ -30,14 +40,16 @@ ArmPlant::ArmPlant(const scenario::Scenario& s) {
   torque_limit_ = arm.torque_limit;
   if (arm.surface) surface_ = to_model(*arm.surface);
   x0_ = {s.initial_x.at(0), s.initial_x.at(1)};
-  v0_ = {s.initial_v.size() > 0 ? s.initial_v[0] : 0.0, s.initial_v.size() > 1 ? s.initial_v[1] : 0.0};
+  v0_ = {s.initial_v.size() > 0 ? s.initial_v[0] : 0.0,
+         s.initial_v.size() > 1 ? s.initial_v[1] : 0.0};
   if (x0_.norm() < 10 * model::kSingularReach) {
     throw InputError("the initial wrist position is at the arm's base, a singular configuration",
                      {s.file, "/initial/x", std::nullopt});
   }
   std::vector<double> y(8);
   initial_state(y.data());
-  if (surface_) mode_ = model::initial_mode(*surface_, p_of(y.data()), pd_of(y.data()), tip_load(y.data()));
+  if (surface_)
+    mode_ = model::initial_mode(*surface_, p_of(y.data()), pd_of(y.data()), tip_load(y.data()));
 }
 
 void ArmPlant::initial_state(double* y) const {
@@ -79,7 +91,9 @@ bool ArmPlant::derivative(double, const double* y, double* ydot) const {
   return true;
 }
 
-int ArmPlant::root_count() const { return surface_ ? model::root_count(mode_) : 0; }
+int ArmPlant::root_count() const {
+  return surface_ ? model::root_count(mode_) : 0;
+}
 
 void ArmPlant::roots(double, const double* y, double* g) const {
   if (surface_) model::root_functions(*surface_, mode_, p_of(y), pd_of(y), g);
@@ -110,6 +124,15 @@ void ArmPlant::actuate(double, const double* y, const double* a, const Sensors& 
   // u = J^T (D a + h + F) with the controller's model                             (eq. 3)
   u_ = model::inner_loop_torque(q_of(y), qd_of(y), Eigen::Vector2d(a[0], a[1]),
                                 Eigen::Vector2d(measured.F[0], measured.F[1]), controller_);
+  apply_torque_limit();
+}
+
+void ArmPlant::hold_joint_torque(const Eigen::Vector2d& u) {
+  u_ = u;
+  apply_torque_limit();
+}
+
+void ArmPlant::apply_torque_limit() {
   if (!torque_limit_) return;
   bool saturated = false;
   for (int j = 0; j < 2; ++j) {
@@ -137,7 +160,8 @@ void ArmPlant::extra_symbols(const double* y, double* q) const {
 }
 
 std::string ArmPlant::mode_name() const {
-  return std::string(model::to_string(mode_.face)) + "/" + std::string(model::to_string(mode_.friction));
+  return std::string(model::to_string(mode_.face)) + "/" +
+         std::string(model::to_string(mode_.friction));
 }
 
 std::vector<std::pair<std::string, double>> ArmPlant::final_values(const double* y) const {

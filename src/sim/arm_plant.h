@@ -41,7 +41,15 @@ class ArmPlant final : public ControlledPlant {
   std::vector<std::pair<std::string, double>> final_values(const double* y) const override;
   std::vector<std::string> warnings() const override;
 
+  // Joint-space controllers (VSMFC, computed torque) bypass the inner loop of eq. (3): they
+  // hold a joint torque u (N m, N) directly, under the same torque limit.
+  void hold_joint_torque(const Eigen::Vector2d& u);
+  static Eigen::Vector2d joint_position(const double* y) { return {y[0], y[1]}; }  // rad, m
+  static Eigen::Vector2d joint_velocity(const double* y) { return {y[2], y[3]}; }  // rad/s, m/s
+
  private:
+  void apply_torque_limit();
+
   Eigen::Vector2d spring_force(const double* y) const;  // F, N
   model::TipLoad tip_load(const double* y) const;
 

@@ -16,7 +16,7 @@
 namespace hic::sim {
 
 struct AxisInputs {
-  double x, v, F;        // measured: m, m/s, N
+  double x, v, F;         // measured: m, m/s, N
   double xm, vm, am, Fm;  // commands: m, m/s, m/s^2, N
 };
 
@@ -27,7 +27,7 @@ class AxisLaw {
   AxisLaw(ControlMode mode, const scenario::Impedance& Zm, double sample_period,
           scenario::ControllerSpec::Discretization method);
 
-  void reset(double x_entry);  // on entry to the stage: filter states to zero
+  void reset(double x_entry);                 // on entry to the stage: filter states to zero
   double acceleration(const AxisInputs& in);  // a, m/s^2; advances the filter
   ControlMode mode() const { return mode_; }
   double inertia() const { return M_; }

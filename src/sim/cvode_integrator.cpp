@@ -138,9 +138,15 @@ CvodeIntegrator::Reached CvodeIntegrator::advance(double t_stop) {
   return {t_stop, false};
 }
 
-const double* CvodeIntegrator::state() const { return N_VGetArrayPointer(h_->y); }
-double* CvodeIntegrator::state() { return N_VGetArrayPointer(h_->y); }
-const int* CvodeIntegrator::root_directions() const { return h_->root_info.data(); }
+const double* CvodeIntegrator::state() const {
+  return N_VGetArrayPointer(h_->y);
+}
+double* CvodeIntegrator::state() {
+  return N_VGetArrayPointer(h_->y);
+}
+const int* CvodeIntegrator::root_directions() const {
+  return h_->root_info.data();
+}
 
 SolverStats CvodeIntegrator::stats() const {
   SolverStats s = totals_;

@@ -3,8 +3,13 @@
 namespace hic::sim {
 
 DiscreteFilter::DiscreteFilter(const StateSpace& d)
-    : n_(d.order()), A_(n_ * n_), B_(n_), C_(n_), D_(d.D.size() ? d.D(0, 0) : 0.0),
-      z_(n_, 0.0), next_(n_, 0.0) {
+    : n_(d.order()),
+      A_(n_ * n_),
+      B_(n_),
+      C_(n_),
+      D_(d.D.size() ? d.D(0, 0) : 0.0),
+      z_(n_, 0.0),
+      next_(n_, 0.0) {
   for (int r = 0; r < n_; ++r) {
     for (int c = 0; c < n_; ++c) A_[r * n_ + c] = d.A(r, c);
     B_[r] = d.B(r, 0);
@@ -12,7 +17,9 @@ DiscreteFilter::DiscreteFilter(const StateSpace& d)
   }
 }
 
-void DiscreteFilter::reset() { z_.assign(z_.size(), 0.0); }
+void DiscreteFilter::reset() {
+  z_.assign(z_.size(), 0.0);
+}
 
 double DiscreteFilter::step(double e) {
   double y = D_ * e;

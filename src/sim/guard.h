@@ -13,8 +13,8 @@ namespace hic::sim {
 class CompiledGuard {
  public:
   CompiledGuard(const scenario::Guard& spec, const expr::SymbolTable& symbols);
-  void reset();                     // on entry to the stage
-  bool fires(double stage_time);    // evaluates with the symbols' current values
+  void reset();                   // on entry to the stage
+  bool fires(double stage_time);  // evaluates with the symbols' current values
 
  private:
   scenario::Guard::Kind kind_;

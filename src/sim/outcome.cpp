@@ -4,11 +4,16 @@ namespace hic::sim {
 
 const char* to_string(Outcome::Status status) {
   switch (status) {
-    case Outcome::Status::Completed: return "completed";
-    case Outcome::Status::StageTimedOut: return "stage timed out";
-    case Outcome::Status::GuardNeverFired: return "guard never fired";
-    case Outcome::Status::SolverFailed: return "solver failed";
-    case Outcome::Status::Diverged: return "diverged";
+    case Outcome::Status::Completed:
+      return "completed";
+    case Outcome::Status::StageTimedOut:
+      return "stage timed out";
+    case Outcome::Status::GuardNeverFired:
+      return "guard never fired";
+    case Outcome::Status::SolverFailed:
+      return "solver failed";
+    case Outcome::Status::Diverged:
+      return "diverged";
   }
   return "unknown";
 }

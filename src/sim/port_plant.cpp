@@ -69,8 +69,8 @@ void PortPlant::initial_state(double* y) const {
   }
 }
 
-void PortPlant::axis_dynamics(const Axis& axis, double t, const double* y, double& xdd,
-                              double& F, double& w) const {
+void PortPlant::axis_dynamics(const Axis& axis, double t, const double* y, double& xdd, double& F,
+                              double& w) const {
   const double v = y[axis.offset + 1];
   const double* z = y + axis.offset + 2;
   const int n = axis.Zr.order();

@@ -37,8 +37,8 @@ class PortPlant final : public ControlledPlant {
     StateSpace Zr;            // proper rest of Ze: input w = v - v_e (m/s), output N
     std::unique_ptr<expr::SignalFunction> v_e;  // m/s
     std::unique_ptr<expr::SignalFunction> F_e;  // N
-    int offset = 0;           // index of x in the state vector; v at +1, Zr's states at +2
-    double u = 0.0;           // N, held actuation
+    int offset = 0;  // index of x in the state vector; v at +1, Zr's states at +2
+    double u = 0.0;  // N, held actuation
     double x0 = 0.0, v0 = 0.0;
   };
   // xdd (m/s^2), F (N) and w = v - v_e (m/s) of one axis at time t:

@@ -4,6 +4,7 @@
 #include <utility>
 #include <vector>
 
+#include "sim/joint_summary.h"
 #include "sim/outcome.h"
 #include "sim/solver_stats.h"
 
@@ -20,9 +21,9 @@ struct ModeEvent {
 };
 
 struct AxisFinal {
-  std::string mode;          // "position" or "force" in the final stage
-  double x = 0.0, v = 0.0, F = 0.0;        // m, m/s, N at the last sample
-  double xm = 0.0, vm = 0.0, Fm = 0.0;     // commands at the last sample (NaN if not in force)
+  std::string mode;                     // "position" or "force" in the final stage
+  double x = 0.0, v = 0.0, F = 0.0;     // m, m/s, N at the last sample
+  double xm = 0.0, vm = 0.0, Fm = 0.0;  // commands at the last sample (NaN if not in force)
   // Measured steady-state errors at the last sample: velocity error v - v_m (eq. 7) and
   // position error x - x_m for position control; force error F - F_m (eq. 9) for force.
   double velocity_error = 0.0, position_error = 0.0, force_error = 0.0;
@@ -32,7 +33,11 @@ struct RunSummary {
   Outcome outcome;
   std::vector<StageEntry> stages;
   std::vector<ModeEvent> mode_events;
-  std::vector<AxisFinal> axes;
+  std::vector<AxisFinal> axes;  // HIC only
+  // Joint-space controllers (VSMFC, computed torque): "vsmfc" / "computed_torque", and the
+  // tracking error and chattering per joint. "hic" and empty for the HIC controller.
+  std::string controller = "hic";
+  std::vector<JointSummary> joints;
   std::vector<std::pair<std::string, double>> plant_values;  // e.g. final peg depth (m)
   std::vector<std::string> warnings;  // counted health warnings (torque limit active, ...)
   SolverStats solver;

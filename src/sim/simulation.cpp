@@ -6,8 +6,11 @@
 #include <limits>
 
 #include "expr/symbol_table.h"
+#include "model/revolute_prismatic_arm.h"
 #include "scenario/symbols.h"
+#include "sim/arm_plant.h"
 #include "sim/cvode_integrator.h"
+#include "sim/joint_controller.h"
 #include "sim/plant_factory.h"
 #include "sim/stage_machine.h"
 
@@ -41,6 +44,9 @@ struct Simulation::Impl {
   std::unique_ptr<ControlledPlant> plant;
   std::unique_ptr<StageMachine> machine;
   std::vector<std::string> extra_columns;
+  // Joint-space controllers (VSMFC, computed torque) replace the HIC laws on the arm.
+  ArmPlant* arm = nullptr;
+  std::unique_ptr<JointController> joint;
 
   // Slots of the measured names, per axis: x v F xm vm Fm; then q1 q2 for the arm.
   std::vector<double*> slots;
@@ -53,6 +59,13 @@ struct Simulation::Impl {
     plant = make_plant(s, symbols);
     machine = std::make_unique<StageMachine>(s, symbols);
     extra_columns = plant->extra_columns();
+    if (s.controller.joint_space()) {
+      arm = dynamic_cast<ArmPlant*>(plant.get());
+      std::vector<double> y0(static_cast<std::size_t>(plant->state_size()));
+      plant->initial_state(y0.data());
+      joint = make_joint_controller(s, symbols, ArmPlant::joint_position(y0.data()));
+      for (auto& name : joint->columns()) extra_columns.push_back(std::move(name));
+    }
   }
 
   void publish(double t, const Sensors& m, const AxisCommandValues* c, const double* y) {
@@ -98,6 +111,8 @@ struct Loop {
   ControlledPlant& plant;
   StageMachine& machine;
   CvodeIntegrator& solver;
+  ArmPlant* arm;
+  JointController* joint;
   TraceSink* sink;
   int every;
   RunSummary& summary;
@@ -107,6 +122,7 @@ struct Loop {
   std::vector<AxisCommandValues> commands = std::vector<AxisCommandValues>(n);
   std::vector<double> a = std::vector<double>(n, 0.0);
   std::vector<double> row{};
+  std::size_t plant_extras = plant.extra_columns().size();
   std::vector<double> breakpoints{};
   std::size_t next_break = 0;
 
@@ -125,10 +141,31 @@ struct Loop {
     return false;
   }
 
+  // The reference in task space for the x/v/a command columns and the guards:
+  // xm = x(qr), vm = J(qr) qr_d, a = J(qr) qr_dd + Jd(qr, qr_d) qr_d.
+  void control_joints(double t, const double* y) {
+    const Eigen::Vector2d F(sensors.F[0], sensors.F[1]);
+    arm->hold_joint_torque(
+        joint->torque(t, ArmPlant::joint_position(y), ArmPlant::joint_velocity(y), F));
+    const JointReference& r = joint->reference();
+    const Eigen::Vector2d x = model::forward_kinematics(r.qr);
+    const Eigen::Matrix2d J = model::jacobian(r.qr);
+    const Eigen::Vector2d v = J * r.qrd;
+    const Eigen::Vector2d acc = J * r.qrdd + model::jacobian_dot(r.qr, r.qrd) * r.qrd;
+    for (int i = 0; i < 2; ++i) {
+      commands[i] = {x[i], v[i], acc[i], std::numeric_limits<double>::quiet_NaN()};
+      a[i] = acc[i];
+    }
+  }
+
   void control(double t, const double* y) {
+    if (joint) {
+      control_joints(t, y);
+      return;
+    }
     machine.commands(t, commands.data());
     for (int i = 0; i < n; ++i) {
-      const AxisInputs in{sensors.x[i], sensors.v[i], sensors.F[i], commands[i].xm,
+      const AxisInputs in{sensors.x[i],   sensors.v[i],   sensors.F[i],  commands[i].xm,
                           commands[i].vm, commands[i].am, commands[i].Fm};
       a[i] = machine.law(i).acceleration(in);
     }
@@ -148,6 +185,7 @@ struct Loop {
       *out++ = commands[i].Fm;
     }
     plant.extra_values(t, y, out);
+    if (joint) joint->values(out + plant_extras);
     sink->row(t, machine.stage_name(), row.data());
   }
 
@@ -158,9 +196,8 @@ struct Loop {
       while (next_break < breakpoints.size() && breakpoints[next_break] <= solver.time()) {
         ++next_break;
       }
-      const double stop = next_break < breakpoints.size()
-                              ? std::min(t_next, breakpoints[next_break])
-                              : t_next;
+      const double stop =
+          next_break < breakpoints.size() ? std::min(t_next, breakpoints[next_break]) : t_next;
       const CvodeIntegrator::Reached r = solver.advance(stop);
       if (r.at_root) {
         if (plant.on_roots(r.t, solver.state(), solver.root_directions())) {
@@ -187,7 +224,8 @@ RunSummary Simulation::run(TraceSink* sink, int every) {
   std::vector<double> y0(static_cast<std::size_t>(plant.state_size()));
   plant.initial_state(y0.data());
   CvodeIntegrator solver(plant, s.solver, 0.0, y0.data());
-  Loop loop{s, plant, machine, solver, sink, std::max(every, 1), summary};
+  Loop loop{
+      s, plant, machine, solver, impl_->arm, impl_->joint.get(), sink, std::max(every, 1), summary};
   loop.row.resize(trace_columns().size());
   loop.breakpoints = plant.breakpoints();
   std::sort(loop.breakpoints.begin(), loop.breakpoints.end());
@@ -253,7 +291,12 @@ RunSummary Simulation::run(TraceSink* sink, int every) {
   summary.samples = k + 1;
   summary.simulated_time = static_cast<double>(k) * T;
   summary.solver = solver.stats();
-  for (int i = 0; i < loop.n; ++i) {
+  if (impl_->joint) {
+    summary.controller =
+        s.controller.kind == scenario::ControllerSpec::Kind::Vsmfc ? "vsmfc" : "computed_torque";
+    summary.joints = impl_->joint->summary(summary.simulated_time);
+  }
+  for (int i = 0; i < loop.n && !impl_->joint; ++i) {
     AxisFinal f;
     f.mode = machine.mode(i) == ControlMode::Position ? "position" : "force";
     f.x = loop.sensors.x[i];
@@ -269,6 +312,9 @@ RunSummary Simulation::run(TraceSink* sink, int every) {
   }
   summary.plant_values = plant.final_values(solver.state());
   summary.warnings = plant.warnings();
+  if (impl_->joint) {
+    for (auto& w : impl_->joint->warnings()) summary.warnings.push_back(std::move(w));
+  }
   summary.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return summary;

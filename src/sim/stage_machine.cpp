@@ -33,7 +33,8 @@ int stage_index(const scenario::Scenario& scenario, const scenario::Transition& 
 }  // namespace
 
 StageMachine::StageMachine(const scenario::Scenario& scenario, expr::SymbolTable& symbols)
-    : symbols_(symbols), ts_slot_(symbols.define("ts")),
+    : symbols_(symbols),
+      ts_slot_(symbols.define("ts")),
       x_entry_(static_cast<std::size_t>(scenario.axes()), 0.0) {
   for (std::size_t k = 0; k < scenario.stages.size(); ++k) {
     stages_.push_back(compile(scenario, k));
@@ -59,17 +60,20 @@ StageMachine::Stage StageMachine::compile(const scenario::Scenario& scenario, st
     axis.F = command(axis_spec.command.F, symbols_, scenario.seed);
     axis.pointer = axis_spec.pointer;
     if (!axis.x && axis.v && !axis.v->integral(0.0, 0.0)) {
-      throw InputError("a velocity command given as an expression needs the position command "
-                       "\"x\" as well (its integral is not known in closed form)",
-                       {scenario.file, axis_spec.pointer + "/command", std::nullopt});
+      throw InputError(
+          "a velocity command given as an expression needs the position command "
+          "\"x\" as well (its integral is not known in closed form)",
+          {scenario.file, axis_spec.pointer + "/command", std::nullopt});
     }
     stage.axes.push_back(std::move(axis));
   }
   for (const auto& latch : spec.latches) {
-    stage.latches.push_back({symbols_.define(latch.name), expr::Expression(latch.expression, symbols_)});
+    stage.latches.push_back(
+        {symbols_.define(latch.name), expr::Expression(latch.expression, symbols_)});
   }
   for (const auto& tr : spec.transitions) {
-    stage.transitions.push_back({CompiledGuard(tr.when, symbols_), stage_index(scenario, tr, index)});
+    stage.transitions.push_back(
+        {CompiledGuard(tr.when, symbols_), stage_index(scenario, tr, index)});
   }
   return stage;
 }

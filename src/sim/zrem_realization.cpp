@@ -19,8 +19,9 @@ IntegratorSplit split_integrator(const Rational& Zrem, const std::string& pointe
   const int poles_at_zero = Z.den().lowest_order();
   if (poles_at_zero <= 0) return {0.0, Z};
   if (poles_at_zero > 1) {
-    throw InputError("Zrem = " + Z.to_string() + " has a multiple pole at s = 0; only a single "
-                     "integrator (K/s, acting on the position error) can be realised",
+    throw InputError("Zrem = " + Z.to_string() +
+                         " has a multiple pole at s = 0; only a single "
+                         "integrator (K/s, acting on the position error) can be realised",
                      {"", pointer, std::nullopt});
   }
   // den = s * D1, so K0 = N(0) / D1(0) and rest = (N - K0 D1) / (s D1).

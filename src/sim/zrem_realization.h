@@ -15,10 +15,10 @@
 namespace hic::sim {
 
 struct ZremRealization {
-  double M = 1.0;        // kg
-  double K0 = 0.0;       // N/m, residue of Zrem at s = 0
-  Rational rest;         // N s/m, continuous
-  StateSpace discrete;   // the discrete filter of `rest` at the sample period
+  double M = 1.0;                 // kg
+  double K0 = 0.0;                // N/m, residue of Zrem at s = 0
+  Rational rest;                  // N s/m, continuous
+  StateSpace discrete;            // the discrete filter of `rest` at the sample period
   std::optional<double> prewarp;  // rad/s, Tustin's prewarp frequency, if any
 };
 

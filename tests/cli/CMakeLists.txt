@@ -1,3 +1,5 @@
 add_subdirectory(diff)
 add_subdirectory(check_duality)
 add_subdirectory(validate)
+add_subdirectory(analyze)
+add_subdirectory(plot)

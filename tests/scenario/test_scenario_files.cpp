@@ -140,8 +140,8 @@ TEST(BrokenScenarios, TheSchemaAloneRejectsExactlyTheStructuralOnes) {
     SCOPED_TRACE(file.filename().string());
     const auto violations = validate_scenario_schema(read_json_file(file.string()));
     EXPECT_EQ(!violations.empty(), *expected.schema_rejects)
-        << (violations.empty() ? "" : violations.front().pointer + ": " +
-                                          violations.front().message);
+        << (violations.empty() ? ""
+                               : violations.front().pointer + ": " + violations.front().message);
   }
 }
 
@@ -154,14 +154,17 @@ TEST(SchemaValidator, NamesTheDeepestPointerOfAViolation) {
 }
 
 TEST(SchemaValidator, TellsAnObjectKeyThatLooksLikeAnIndexFromAnArrayIndex) {
+  // valijson writes both as "[0]"; the pointer must follow the document.
   auto document = read_json_file((kSource / "scenarios/fig5_resistive_position.json").string());
-  document["parameters"]["x1"] = 1.0;  // a measured-signal name
+  document["parameters"]["0"] = true;
   document["stages"][0]["axes"][0]["command"]["v"] = {{"type", "step"}, {"after", true}};
-  const auto violations = validate_scenario_schema(document);
-  ASSERT_FALSE(violations.empty());
-  bool found = false;
-  for (const auto& v : violations) found = found || v.pointer == "/stages/0/axes/0/command/v/after";
-  EXPECT_TRUE(found);
+  std::vector<std::string> pointers;
+  for (const auto& v : validate_scenario_schema(document)) pointers.push_back(v.pointer);
+  const auto has = [&](const std::string& p) {
+    return std::find(pointers.begin(), pointers.end(), p) != pointers.end();
+  };
+  EXPECT_TRUE(has("/parameters/0"));
+  EXPECT_TRUE(has("/stages/0/axes/0/command/v/after"));
 }
 
 TEST(SchemaValidator, ErrorFromTheSchemaNamesFileAndPointer) {

@@ -1,0 +1,278 @@
+#include "analysis/analysis_report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numbers>
+#include <sstream>
+
+#include "algebra/impedance_class.h"
+
+namespace hic::analysis {
+
+bool AnalysisReport::ok() const {
+  for (const auto& a : axes) {
+    if (!a.sampled.ok()) return false;
+  }
+  return true;
+}
+
+AnalysisReport analyze_scenario(const scenario::Scenario& s, const AnalyzeOptions& options) {
+  AnalysisReport report;
+  report.scenario = s.name;
+  report.plant = s.is_port() ? "port" : "revolute_prismatic";
+  report.sample_rate = s.controller.sample_rate;
+  const auto ports = scenario_ports(s);
+  if (s.is_port()) {
+    report.sampled_model = "one-DOF port per axis with the plant's robot mass " +
+                           format_number(ports.empty() ? 0.0 : ports.front().port.robot_mass) +
+                           " kg and environment";
+  } else {
+    std::string masses;
+    for (std::size_t i = 0; i < ports.size() && i < static_cast<std::size_t>(s.axes()); ++i) {
+      masses += (i ? ", " : "") + format_number(ports[i].port.robot_mass);
+    }
+    report.sampled_model = "each task axis as a one-DOF port with effective mass D_ii(x0) = (" +
+                           masses +
+                           ") kg (task inertia at the initial position, coupling "
+                           "ignored) and the stage's declared environment";
+  }
+  std::size_t k = 0;
+  for (const auto& stage : s.stages) {
+    for (std::size_t i = 0; i < stage.axes.size(); ++i, ++k) {
+      const auto& axis = stage.axes[i];
+      AxisAnalysis a;
+      a.stage = stage.name;
+      a.axis = static_cast<int>(i) + 1;
+      a.mode = axis.mode;
+      a.environment_text = axis.environment.text;
+      a.manipulator_text = axis.manipulator.text;
+      a.Ze = axis.environment.Z.reduced();
+      a.Zm = axis.manipulator.Z.reduced();
+      a.environment_class = classify(a.Ze);
+      a.manipulator_class = classify(a.Zm);
+      for (const auto& tf : port_transfer_functions(a.Ze, a.Zm, a.mode)) {
+        a.transfers.push_back(analyze_transfer(tf));
+      }
+      a.port = ports.at(k).port;
+      a.sampled = sampled_data_stability(a.port);
+      if (options.edges && a.sampled.verdict != SampledVerdict::NotRealizable) {
+        a.edges = stability_edges(a.port);
+      }
+      report.axes.push_back(std::move(a));
+    }
+  }
+  return report;
+}
+
+namespace {
+
+std::string num(double v, int digits = 6) {
+  return format_number(v, digits);
+}
+
+// Roots, a conjugate pair written once as "a ± bj".
+std::string roots_text(const std::vector<std::complex<double>>& roots) {
+  if (roots.empty()) return "none";
+  std::string out;
+  for (const auto& r : roots) {
+    const double tiny = 1e-12 * std::max(1.0, std::abs(r));
+    if (r.imag() < -tiny) continue;
+    if (!out.empty()) out += ", ";
+    out += r.imag() > tiny ? num(r.real()) + " ± " + num(r.imag()) + "j" : num(r.real());
+  }
+  return out;
+}
+
+std::string limit_text(const Limit& l) {
+  if (l.is_finite()) return num(l.value);
+  return l.value > 0 ? "inf" : "-inf";
+}
+
+void transfer_text(std::ostream& out, const TransferAnalysis& t) {
+  out << "  " << t.tf.name << " (" << t.tf.equation << ") = " << t.tf.H.to_string() << '\n';
+  out << "    poles (rad/s): " << roots_text(t.poles) << '\n';
+  out << "    zeros (rad/s): " << roots_text(t.zeros) << '\n';
+  out << "    DC gain: " << limit_text(t.dc_gain) << (t.tf.unit == "1" ? "" : " " + t.tf.unit)
+      << '\n';
+  if (!t.dominant.empty()) {
+    const PoleInfo& d = t.dominant.front();
+    std::vector<std::complex<double>> poles;
+    for (const auto& p : t.dominant) poles.push_back(p.pole);
+    out << "    dominant pole" << (poles.size() > 1 ? "s " : " ") << roots_text(poles)
+        << ": natural frequency " << num(d.natural_frequency, 4) << " rad/s, damping ratio "
+        << num(d.damping_ratio, 4) << '\n';
+  }
+  out << "    bandwidth (-3 dB): "
+      << (t.bandwidth ? num(*t.bandwidth, 4) + " rad/s" : std::string("none (DC gain 0 or inf)"))
+      << '\n';
+}
+
+void sampled_text(std::ostream& out, const AxisAnalysis& a) {
+  out << "  sampled data at " << num(a.sampled.sample_rate)
+      << " Hz (m_r = " << num(a.port.robot_mass, 4) << " kg): " << to_string(a.sampled.verdict)
+      << '\n';
+  out << "    " << a.sampled.message << '\n';
+  if (a.sampled.verdict == SampledVerdict::NotRealizable) return;
+  out << "    eigenvalues |z|: ";
+  for (std::size_t i = 0; i < a.sampled.eigenvalues.size(); ++i) {
+    out << (i ? ", " : "") << num(std::abs(a.sampled.eigenvalues[i]), 9);
+  }
+  out << '\n';
+  if (a.sampled.integrator_mode_excluded) {
+    out << "    z = 1 of the position x = integral of v excluded (no position feedback: no "
+           "input-output map sees it)\n";
+  }
+  if (a.edges.min_sample_rate) {
+    out << "    smallest stable sample rate: " << num(*a.edges.min_sample_rate, 4) << " Hz\n";
+  }
+  if (a.edges.max_stiffness) {
+    out << "    largest stable environment stiffness: " << num(*a.edges.max_stiffness, 4)
+        << " N/m (Ke = " << num(*a.edges.stiffness, 4) << " N/m)\n";
+  }
+  if (!a.edges.note.empty()) out << "    (" << a.edges.note << ")\n";
+}
+
+}  // namespace
+
+std::string format_report_text(const AnalysisReport& r) {
+  std::ostringstream out;
+  out << "scenario " << r.scenario << " (" << r.plant << " plant), controller "
+      << num(r.sample_rate) << " Hz\n";
+  out << "sampled-data model: " << r.sampled_model << "\n";
+  for (const auto& a : r.axes) {
+    out << "\nstage '" << a.stage << "', axis " << a.axis << ": " << to_string(a.mode)
+        << " control\n";
+    out << "  Ze = " << a.Ze.to_string() << "  [" << a.environment_text << "; "
+        << to_string(a.environment_class) << "]\n";
+    out << "  Zm = " << a.Zm.to_string() << "  [" << a.manipulator_text << "; "
+        << to_string(a.manipulator_class) << "]\n";
+    for (const auto& t : a.transfers) transfer_text(out, t);
+    sampled_text(out, a);
+  }
+  out << '\n';
+  if (r.ok()) {
+    out << "sampled-data verdict: every stage and axis is stable at " << num(r.sample_rate)
+        << " Hz\n";
+  } else {
+    out << "sampled-data verdict: FAILED\n";
+    for (const auto& a : r.axes) {
+      if (!a.sampled.ok()) {
+        out << "  stage '" << a.stage << "', axis " << a.axis << ": " << a.sampled.message << '\n';
+      }
+    }
+  }
+  return out.str();
+}
+
+namespace {
+
+nlohmann::json number_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+nlohmann::json complex_list(const std::vector<std::complex<double>>& roots) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& r : roots) list.push_back({r.real(), r.imag()});
+  return list;
+}
+
+nlohmann::json limit_json(const Limit& l) {
+  if (l.is_finite()) return l.value;
+  return l.value > 0 ? "inf" : "-inf";
+}
+
+nlohmann::json transfer_json(const TransferAnalysis& t) {
+  nlohmann::json dominant = nlohmann::json::array();
+  for (const auto& d : t.dominant) {
+    dominant.push_back({{"pole", {d.pole.real(), d.pole.imag()}},
+                        {"natural_frequency", d.natural_frequency},
+                        {"damping_ratio", d.damping_ratio}});
+  }
+  return {{"name", t.tf.name},
+          {"equation", t.tf.equation},
+          {"unit", t.tf.unit},
+          {"transfer_function", t.tf.H.to_string(17)},
+          {"numerator", t.tf.H.num().coefficients()},
+          {"denominator", t.tf.H.den().coefficients()},
+          {"poles", complex_list(t.poles)},
+          {"zeros", complex_list(t.zeros)},
+          {"dc_gain", limit_json(t.dc_gain)},
+          {"dominant_poles", dominant},
+          {"bandwidth", t.bandwidth ? nlohmann::json(*t.bandwidth) : nlohmann::json(nullptr)}};
+}
+
+nlohmann::json optional_json(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+nlohmann::json sampled_json(const AxisAnalysis& a) {
+  return {{"sample_rate", a.sampled.sample_rate},
+          {"robot_mass", a.port.robot_mass},
+          {"verdict", to_string(a.sampled.verdict)},
+          {"stable", a.sampled.ok()},
+          {"continuous_stable", a.sampled.continuous_stable},
+          {"spectral_radius", number_or_null(a.sampled.spectral_radius)},
+          {"eigenvalues", complex_list(a.sampled.eigenvalues)},
+          {"integrator_mode_excluded", a.sampled.integrator_mode_excluded},
+          {"message", a.sampled.message},
+          {"min_sample_rate", optional_json(a.edges.min_sample_rate)},
+          {"stiffness", optional_json(a.edges.stiffness)},
+          {"max_stiffness", optional_json(a.edges.max_stiffness)},
+          {"edges_note", a.edges.note}};
+}
+
+}  // namespace
+
+nlohmann::json report_to_json(const AnalysisReport& r) {
+  nlohmann::json axes = nlohmann::json::array();
+  for (const auto& a : r.axes) {
+    nlohmann::json transfers = nlohmann::json::array();
+    for (const auto& t : a.transfers) transfers.push_back(transfer_json(t));
+    axes.push_back({{"stage", a.stage},
+                    {"axis", a.axis},
+                    {"mode", to_string(a.mode)},
+                    {"environment",
+                     {{"text", a.environment_text},
+                      {"reduced", a.Ze.to_string(17)},
+                      {"class", to_string(a.environment_class)}}},
+                    {"manipulator",
+                     {{"text", a.manipulator_text},
+                      {"reduced", a.Zm.to_string(17)},
+                      {"class", to_string(a.manipulator_class)}}},
+                    {"transfer_functions", transfers},
+                    {"sampled_data", sampled_json(a)}});
+  }
+  return {{"scenario", r.scenario},           {"plant", r.plant}, {"sample_rate", r.sample_rate},
+          {"sampled_model", r.sampled_model}, {"ok", r.ok()},     {"axes", axes}};
+}
+
+BodeTable bode_table(const AnalysisReport& r, const std::vector<double>& omega, bool sampled) {
+  BodeTable table;
+  table.omega = omega;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const auto& a : r.axes) {
+    const std::string stem = a.stage + "." + std::to_string(a.axis) + ".";
+    for (const auto& t : a.transfers) {
+      ResponseCurve c{stem + t.tf.name, {}};
+      for (double w : omega) c.values.push_back(t.tf.H(std::complex<double>(0.0, w)));
+      table.curves.push_back(std::move(c));
+    }
+    if (!sampled || a.sampled.verdict == SampledVerdict::NotRealizable) continue;
+    const SampledLoop loop = build_sampled_loop(a.port);
+    const bool position = a.mode == ControlMode::Position;
+    ResponseCurve c{stem + (position ? "v/v_m" : "F/F_m") + ".sampled", {}};
+    const double nyquist = std::numbers::pi / loop.T;
+    for (double w : omega) {
+      c.values.push_back(
+          w < nyquist
+              ? sampled_response(loop, position ? SampledOutput::Velocity : SampledOutput::Force,
+                                 a.mode, w)
+              : std::complex<double>(nan, nan));
+    }
+    table.curves.push_back(std::move(c));
+  }
+  return table;
+}
+
+}  // namespace hic::analysis

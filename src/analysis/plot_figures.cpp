@@ -1,0 +1,216 @@
+#include "analysis/plot_figures.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <limits>
+
+#include "common/did_you_mean.h"
+#include "common/error.h"
+
+namespace hic::analysis {
+namespace {
+
+struct Quantity {
+  const char* base;  // column name without its axis number
+  const char* word;  // for axis labels
+  const char* unit;
+};
+
+constexpr Quantity kQuantities[] = {
+    {"t", "time", "s"},
+    {"x", "position", "m"},
+    {"xm", "position", "m"},
+    {"v", "velocity", "m/s"},
+    {"vm", "velocity", "m/s"},
+    {"a", "acceleration", "m/s^2"},
+    {"F", "force", "N"},
+    {"Fm", "force", "N"},
+    {"p", "tool position", "m"},
+    {"omega", "frequency", "rad/s"},
+    {"q1", "joint angle", "rad"},
+    {"q2", "joint extension", "m"},
+    {"u1", "joint torque", "N m"},
+    {"u2", "joint force", "N"},
+};
+
+const Quantity* quantity_of(const std::string& column) {
+  for (const auto& q : kQuantities) {
+    if (column == q.base) return &q;
+  }
+  std::size_t end = column.size();
+  while (end > 0 && std::isdigit(static_cast<unsigned char>(column[end - 1]))) --end;
+  if (end == column.size() || end == 0) return nullptr;
+  const std::string base = column.substr(0, end);
+  for (const auto& q : kQuantities) {
+    if (base == q.base && base != "q" && base != "u") return &q;
+  }
+  return nullptr;
+}
+
+const std::vector<double>& numeric_column(const Trace& trace, const std::string& name) {
+  const auto index = trace.index_of(name);
+  if (!index) {
+    const std::string near = nearest_name(name, trace.names);
+    throw InputError(trace.source + ": no column '" + name + "'" +
+                     (near.empty() ? std::string() : " (did you mean '" + near + "'?)"));
+  }
+  if (trace.is_text[*index]) {
+    throw InputError(trace.source + ": column '" + name + "' is text, not numbers");
+  }
+  return trace.numeric[*index];
+}
+
+PlotSeries series(const Trace& trace, const std::string& x, const std::string& y, std::string label,
+                  std::string style = "") {
+  return {numeric_column(trace, x), numeric_column(trace, y), std::move(label), std::move(style)};
+}
+
+}  // namespace
+
+std::string column_unit(const std::string& column) {
+  const Quantity* q = quantity_of(column);
+  return q ? q->unit : "";
+}
+
+std::string axis_label(const std::vector<std::string>& columns) {
+  if (columns.empty()) return "";
+  std::string names;
+  for (const auto& c : columns) names += (names.empty() ? "" : ", ") + c;
+  const Quantity* first = quantity_of(columns.front());
+  for (const auto& c : columns) {
+    const Quantity* q = quantity_of(c);
+    if (!q || !first || std::string(q->unit) != first->unit) return names;
+  }
+  return std::string(first->word) + " " + names + " (" + first->unit + ")";
+}
+
+std::vector<VerticalMarker> stage_markers(const Trace& trace, const std::string& x_column) {
+  const auto stage = trace.index_of("stage");
+  if (!stage || !trace.is_text[*stage]) return {};
+  const auto& x = numeric_column(trace, x_column);
+  const auto& names = trace.text[*stage];
+  std::vector<VerticalMarker> markers;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i == 0 || names[i] != names[i - 1]) markers.push_back({x[i], names[i]});
+  }
+  return markers;
+}
+
+Figure trace_figure(const Trace& trace, const std::vector<std::string>& columns,
+                    const std::string& x_column, const std::string& title) {
+  if (columns.empty()) throw InputError("--columns: name at least one column to plot");
+  PlotPanel panel;
+  for (const auto& c : columns) panel.series.push_back(series(trace, x_column, c, c));
+  panel.xlabel = axis_label({x_column});
+  panel.ylabel = axis_label(columns);
+  if (x_column == "t") panel.markers = stage_markers(trace, x_column);
+  Figure f;
+  f.title = title.empty() ? trace.source : title;
+  f.panels.push_back(std::move(panel));
+  return f;
+}
+
+namespace {
+
+// The surface x1 = s (material at larger x1) with the slot [low, high] of the given depth,
+// as a polyline in the (x1, x2) plane over x2 in [y0, y1].
+PlotSeries surface_outline(const scenario::SurfaceSpec& s, double y0, double y1) {
+  const double face = s.surface_x1, bottom = s.surface_x1 + s.depth;
+  PlotSeries out;
+  out.x = {face, face, bottom, bottom, face, face};
+  out.y = {
+      std::min(y0, s.hole_x2_low), s.hole_x2_low, s.hole_x2_low, s.hole_x2_high, s.hole_x2_high,
+      std::max(y1, s.hole_x2_high)};
+  out.label = "surface and hole";
+  out.style = "lines lw 3 lc rgb \"black\"";
+  return out;
+}
+
+Figure figure_11(const Trace& trace, const std::optional<scenario::SurfaceSpec>& surface) {
+  PlotPanel panel;
+  panel.series.push_back(series(trace, "x1", "x2", "wrist (x1, x2)"));
+  if (trace.index_of("p1") && trace.index_of("p2")) {
+    panel.series.push_back(series(trace, "p1", "p2", "tool tip (p1, p2)", "lines lw 1 dt 3"));
+  }
+  const auto& x2 = numeric_column(trace, "x2");
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (double v : x2) {
+    if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+  }
+  if (surface) {
+    const double margin = 0.1 * std::max(hi - lo, surface->hole_x2_high - surface->hole_x2_low);
+    panel.series.push_back(surface_outline(*surface, lo - margin, hi + margin));
+  }
+  panel.xlabel = "x1 (m)";
+  panel.ylabel = "x2 (m)";
+  Figure f;
+  f.title = "Fig. 11: path of the wrist in the plane";
+  f.panels.push_back(std::move(panel));
+  f.width = 900;
+  f.height = 700;
+  return f;
+}
+
+Figure time_panels(const Trace& trace, const std::string& title,
+                   const std::vector<std::vector<std::string>>& groups) {
+  Figure f;
+  f.title = title;
+  for (const auto& group : groups) {
+    PlotPanel panel;
+    for (const auto& c : group) panel.series.push_back(series(trace, "t", c, c));
+    panel.xlabel = "time t (s)";
+    panel.ylabel = axis_label(group);
+    panel.markers = stage_markers(trace, "t");
+    f.panels.push_back(std::move(panel));
+  }
+  f.height = 350 * static_cast<int>(groups.size()) + 50;
+  return f;
+}
+
+}  // namespace
+
+Figure peg_figure(int number, const Trace& trace,
+                  const std::optional<scenario::SurfaceSpec>& surface) {
+  switch (number) {
+    case 11:
+      return figure_11(trace, surface);
+    case 12:
+      return time_panels(trace, "Fig. 12: x1 and its command", {{"x1", "xm1"}});
+    case 13:
+      return time_panels(trace, "Fig. 13: x1 force and position", {{"F1", "Fm1"}, {"x1"}});
+    default:
+      throw InputError("--figure " + std::to_string(number) +
+                       ": the figures reproduced are 11, 12 and 13 (the peg in the hole)");
+  }
+}
+
+Figure bode_figure(const Trace& analysis, const std::vector<std::string>& stems,
+                   const std::string& title) {
+  std::vector<std::string> chosen = stems;
+  if (chosen.empty()) {
+    for (const auto& name : analysis.names) {
+      if (name.size() > 3 && name.compare(name.size() - 3, 3, ".dB") == 0) {
+        chosen.push_back(name.substr(0, name.size() - 3));
+      }
+    }
+  }
+  if (chosen.empty()) throw InputError(analysis.source + ": no '<name>.dB' columns to plot");
+  PlotPanel mag, phase;
+  for (const auto& stem : chosen) {
+    mag.series.push_back(series(analysis, "omega", stem + ".dB", stem));
+    phase.series.push_back(series(analysis, "omega", stem + ".deg", stem));
+  }
+  mag.log_x = phase.log_x = true;
+  mag.xlabel = phase.xlabel = "frequency omega (rad/s)";
+  mag.ylabel = "magnitude (dB)";
+  phase.ylabel = "phase (deg)";
+  Figure f;
+  f.title = title.empty() ? "Bode plot: " + analysis.source : title;
+  f.panels = {std::move(mag), std::move(phase)};
+  f.width = 1000;
+  f.height = 750;
+  return f;
+}
+
+}  // namespace hic::analysis

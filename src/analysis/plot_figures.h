@@ -1,0 +1,40 @@
+#pragma once
+// Figures built from hic-sim's own files (docs/plots.md): any columns of a trace against
+// time (or another column), the peg-in-the-hole figures of the paper (Figs. 11-13) and Bode
+// plots of an analysis CSV (`hic-sim analyze --bode`).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/plot.h"
+#include "io/trace_reader.h"
+#include "scenario/scenario.h"
+
+namespace hic::analysis {
+
+// "x1" -> "m", "F2" -> "N", "t" -> "s" (docs/trace-format.md); "" when unknown.
+std::string column_unit(const std::string& column);
+// "position x1 (m)"-style axis label for a set of columns sharing a quantity.
+std::string axis_label(const std::vector<std::string>& columns);
+
+// Stage boundaries of a trace: the `t` value (or the x column's) at each row whose `stage`
+// differs from the previous row, labelled with the new stage; the first stage too.
+std::vector<VerticalMarker> stage_markers(const Trace& trace, const std::string& x_column);
+
+// Columns of `trace` against `x_column`. Throws InputError naming an unknown column (with
+// "did you mean") or a text column.
+Figure trace_figure(const Trace& trace, const std::vector<std::string>& columns,
+                    const std::string& x_column, const std::string& title);
+
+// Fig. 11: the wrist path (x1, x2) and, when present, the tool tip (p1, p2) in the plane with
+// the surface x1 = surface_x1 and the hole; Fig. 12: x1 and xm1 against time; Fig. 13: the
+// x1 force F1 and position x1 against time (two panels). Throws InputError for another number.
+Figure peg_figure(int number, const Trace& trace,
+                  const std::optional<scenario::SurfaceSpec>& surface);
+
+// Magnitude (dB) and phase (deg) panels against log omega for the curves "<stem>" of an
+// analysis CSV (columns "<stem>.dB", "<stem>.deg"); all curves when `stems` is empty.
+Figure bode_figure(const Trace& analysis, const std::vector<std::string>& stems,
+                   const std::string& title);
+
+}  // namespace hic::analysis

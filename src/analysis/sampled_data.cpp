@@ -1,0 +1,398 @@
+#include "analysis/sampled_data.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <numbers>
+
+#include <Eigen/Eigenvalues>
+
+#include "algebra/realization.h"
+#include "algebra/state_space.h"
+#include "common/error.h"
+#include "model/revolute_prismatic_arm.h"
+#include "sim/zrem_realization.h"
+
+namespace hic::analysis {
+namespace {
+
+struct EnvironmentSplit {
+  double Me = 0.0;  // kg
+  Rational Zr;      // proper, N s/m
+};
+
+// Ze = Me s + Zr with Zr proper, as the port plant splits it (sim/port_plant.cpp).
+EnvironmentSplit split_environment(const SampledPort& port) {
+  const Rational Z = port.Ze.reduced();
+  if (Z.relative_degree() >= 0) return {0.0, Z};
+  const SplitResult split = split_inertia(Z);
+  if (Z.relative_degree() < -1 || !split.split) {
+    throw InputError("environment impedance " + Z.to_string() +
+                         " cannot be a port's environment: it must be proper or carry one "
+                         "positive inertial term Me*s",
+                     {"", port.pointer, std::nullopt});
+  }
+  return {split.split->M, split.split->Zrem};
+}
+
+// A row vector over the closed-loop state, and one over the commands.
+struct Signal {
+  Eigen::RowVectorXd state;
+  Eigen::RowVectorXd input;
+};
+
+Signal operator+(const Signal& a, const Signal& b) {
+  return {a.state + b.state, a.input + b.input};
+}
+Signal operator*(double k, const Signal& a) {
+  return {k * a.state, k * a.input};
+}
+
+struct Layout {
+  int np = 0;  // plant states: x, v, Zr states
+  int nr = 0;  // rest-filter states
+  int nu = 0;  // 1 when u_{k-1} is a state (Me != 0)
+  int n() const { return np + nr + nu; }
+};
+
+Signal unit_state(const Layout& l, int index) {
+  Signal s{Eigen::RowVectorXd::Zero(l.n()), Eigen::RowVectorXd::Zero(4)};
+  s.state(index) = 1.0;
+  return s;
+}
+
+Signal unit_input(const Layout& l, int index) {
+  Signal s{Eigen::RowVectorXd::Zero(l.n()), Eigen::RowVectorXd::Zero(4)};
+  s.input(index) = 1.0;
+  return s;
+}
+
+// Continuous plant p = [x, v, z]: x' = v, (m_r + Me) v' = u - Cz z - Dz v, z' = Az z + Bz v
+// (v_e = F_e = 0: they are not commands and do not move eigenvalues).
+StateSpace continuous_plant(double m_r, const EnvironmentSplit& env, const StateSpace& zr) {
+  const int nz = zr.order();
+  const int np = 2 + nz;
+  const double m = m_r + env.Me;
+  const double Dz = zr.D.size() ? zr.D(0, 0) : 0.0;
+  StateSpace p;
+  p.A = Eigen::MatrixXd::Zero(np, np);
+  p.B = Eigen::MatrixXd::Zero(np, 1);
+  p.C = Eigen::MatrixXd::Zero(1, np);
+  p.D = Eigen::MatrixXd::Zero(1, 1);
+  p.A(0, 1) = 1.0;
+  p.A(1, 1) = -Dz / m;
+  if (nz > 0) {
+    p.A.block(1, 2, 1, nz) = -zr.C / m;
+    p.A.block(2, 1, nz, 1) = zr.B;
+    p.A.block(2, 2, nz, nz) = zr.A;
+  }
+  p.B(1, 0) = 1.0 / m;
+  return p;
+}
+
+}  // namespace
+
+SampledLoop build_sampled_loop(const SampledPort& port) {
+  if (!(port.sample_rate > 0.0) || !std::isfinite(port.sample_rate)) {
+    throw InputError(
+        "sample rate must be a positive number of Hz, got " + std::to_string(port.sample_rate),
+        {"", port.pointer, std::nullopt});
+  }
+  const double T = 1.0 / port.sample_rate;
+  const sim::ZremRealization r =
+      sim::realize_zrem(port.Zm, port.zm_text, T, port.method, port.pointer);
+  const EnvironmentSplit env = split_environment(port);
+  const StateSpace zr = to_state_space(env.Zr);
+  const StateSpace plant = discretize_zoh(continuous_plant(port.robot_mass, env, zr), T);
+  const StateSpace& rest = r.discrete;
+
+  Layout l;
+  l.np = plant.order();
+  l.nr = rest.order();
+  l.nu = env.Me != 0.0 ? 1 : 0;
+  const int n = l.n();
+  const double m_r = port.robot_mass;
+  const double m = m_r + env.Me;
+  const bool position = port.mode == ControlMode::Position;
+
+  // Sensors at t_k: F = u - m_r xdd = (m_r/m)(Dz v + Cz z) + (Me/m) u_{k-1}.
+  const Signal X = unit_state(l, 0);
+  const Signal V = unit_state(l, 1);
+  Signal F{Eigen::RowVectorXd::Zero(n), Eigen::RowVectorXd::Zero(4)};
+  F.state(1) = (m_r / m) * (zr.D.size() ? zr.D(0, 0) : 0.0);
+  if (zr.order() > 0) F.state.segment(2, zr.order()) = (m_r / m) * zr.C;
+  if (l.nu) F.state(n - 1) = env.Me / m;
+
+  // Outer loop (sim/axis_law.cpp): the rest filter sees v_m - v (position) or v (force).
+  const Signal Eq = position ? unit_input(l, kInputVm) + (-1.0) * V : V;
+  Signal Yr = rest.D(0, 0) * Eq;
+  if (l.nr > 0) Yr.state.segment(l.np, l.nr) += rest.C;
+  Signal a;
+  if (position) {
+    // a = dv_m/dt + M^-1 [K0 (x_m - x) + rest (v_m - v)] - M^-1 F              (eq. 17)
+    a = unit_input(l, kInputAm) +
+        (1.0 / r.M) * (r.K0 * unit_input(l, kInputXm) + (-r.K0) * X + Yr + (-1.0) * F);
+  } else {
+    // a = M^-1 [(F_m - F) - K0 x - rest v]                                      (eq. 23)
+    a = (1.0 / r.M) * (unit_input(l, kInputFm) + (-1.0) * F + (-r.K0) * X + (-1.0) * Yr);
+  }
+  const Signal U = m_r * a + F;  // inner loop u = m_r a + F                      (eq. 3)
+
+  SampledLoop loop;
+  loop.T = T;
+  loop.Phi = Eigen::MatrixXd::Zero(n, n);
+  loop.Gamma = Eigen::MatrixXd::Zero(n, 4);
+  loop.Phi.topLeftCorner(l.np, l.np) = plant.A;
+  loop.Phi.topRows(l.np) += plant.B * U.state;
+  loop.Gamma.topRows(l.np) = plant.B * U.input;
+  if (l.nr > 0) {
+    loop.Phi.block(l.np, l.np, l.nr, l.nr) = rest.A;
+    loop.Phi.middleRows(l.np, l.nr) += rest.B * Eq.state;
+    loop.Gamma.middleRows(l.np, l.nr) = rest.B * Eq.input;
+  }
+  if (l.nu) {
+    loop.Phi.row(n - 1) = U.state;
+    loop.Gamma.row(n - 1) = U.input;
+  }
+  loop.Cv = V.state;
+  loop.CF = F.state;
+  loop.position_integrator_decoupled = r.K0 == 0.0;
+  return loop;
+}
+
+std::complex<double> sampled_response(const SampledLoop& loop, SampledOutput output,
+                                      ControlMode mode, double omega) {
+  using C = std::complex<double>;
+  const C jw(0.0, omega);
+  Eigen::Vector4cd w = Eigen::Vector4cd::Zero();
+  if (mode == ControlMode::Position) {
+    w << 1.0 / jw, 1.0, jw, 0.0;
+  } else {
+    w(kInputFm) = 1.0;
+  }
+  const int n = static_cast<int>(loop.Phi.rows());
+  const C z = std::exp(jw * loop.T);
+  const Eigen::MatrixXcd lhs = z * Eigen::MatrixXcd::Identity(n, n) - loop.Phi.cast<C>();
+  const Eigen::VectorXcd xi = lhs.partialPivLu().solve(loop.Gamma.cast<C>() * w);
+  const Eigen::RowVectorXd& c = output == SampledOutput::Velocity ? loop.Cv : loop.CF;
+  return (c.cast<C>() * xi)(0);
+}
+
+std::string to_string(SampledVerdict verdict) {
+  switch (verdict) {
+    case SampledVerdict::Stable:
+      return "stable";
+    case SampledVerdict::UnstableSampled:
+      return "unstable at this sample rate";
+    case SampledVerdict::UnstableContinuous:
+      return "unstable in continuous time";
+    case SampledVerdict::NotRealizable:
+      return "not realisable";
+  }
+  return "?";
+}
+
+namespace {
+
+// Eigenvalues of the input-output modes and whether the integrator mode was excluded.
+struct Modes {
+  std::vector<std::complex<double>> eigenvalues;
+  double radius = 0.0;
+  bool excluded = false;
+};
+
+Modes modes_of(const SampledLoop& loop) {
+  Eigen::MatrixXd Phi = loop.Phi;
+  Modes m;
+  if (loop.position_integrator_decoupled) {
+    // Column 0 is e_0 exactly: drop x, whose eigenvalue is 1.
+    Phi = loop.Phi.bottomRightCorner(Phi.rows() - 1, Phi.cols() - 1);
+    m.excluded = true;
+  }
+  if (Phi.rows() == 0) return m;
+  const Eigen::EigenSolver<Eigen::MatrixXd> solver(Phi, false);
+  for (int i = 0; i < Phi.rows(); ++i) {
+    const std::complex<double> z = solver.eigenvalues()(i);
+    m.eigenvalues.push_back(z);
+    m.radius = std::max(m.radius, std::abs(z));
+  }
+  std::sort(m.eigenvalues.begin(), m.eigenvalues.end(),
+            [](const auto& a, const auto& b) { return std::abs(a) > std::abs(b); });
+  return m;
+}
+
+bool stable_radius(double radius) {
+  return radius < 1.0 - kDiscreteStabilityTolerance;
+}
+
+std::string format_hz(double hz) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g Hz", hz);
+  return buf;
+}
+
+}  // namespace
+
+SampledDataResult sampled_data_stability(const SampledPort& port) {
+  SampledDataResult result;
+  result.sample_rate = port.sample_rate;
+  result.continuous_stable = check_duality(port.Ze, port.Zm, port.mode).closed_loop_stable;
+  SampledLoop loop;
+  try {
+    loop = build_sampled_loop(port);
+  } catch (const InputError& e) {
+    result.verdict = SampledVerdict::NotRealizable;
+    result.message = e.what();
+    return result;
+  }
+  const Modes m = modes_of(loop);
+  result.eigenvalues = m.eigenvalues;
+  result.spectral_radius = m.radius;
+  result.integrator_mode_excluded = m.excluded;
+  char radius[64];
+  std::snprintf(radius, sizeof radius, "%.9g", m.radius);
+  if (stable_radius(m.radius)) {
+    result.verdict = SampledVerdict::Stable;
+    result.message =
+        "stable at " + format_hz(port.sample_rate) + " (spectral radius " + radius + " < 1)";
+  } else if (result.continuous_stable) {
+    result.verdict = SampledVerdict::UnstableSampled;
+    result.message = "sampled-data instability: stable in continuous time but unstable at " +
+                     format_hz(port.sample_rate) + " (spectral radius " + radius +
+                     " >= 1): the run blows up; raise the sample rate or lower the gains";
+  } else {
+    result.verdict = SampledVerdict::UnstableContinuous;
+    result.message =
+        "unstable in continuous time already (closed-loop poles of Zm + Ze), and "
+        "at " +
+        format_hz(port.sample_rate) + " (spectral radius " + radius + ")";
+  }
+  return result;
+}
+
+namespace {
+
+bool stable_at(const SampledPort& port) {
+  try {
+    return stable_radius(modes_of(build_sampled_loop(port)).radius);
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+constexpr int kScanSteps = 40;       // factors of 2 scanned: 2^40 ~ 1e12
+constexpr double kBisectRel = 1e-6;  // relative width at which bisection stops
+
+// The edge between a stable and an unstable value of a positive parameter, scanning from
+// `nominal` by factors of 2 in the direction `toward_unstable` (+1 up, -1 down) when stable
+// there, and the other way when not. Returns the stable end of the final bracket.
+std::optional<double> edge(const std::function<bool(double)>& stable, double nominal,
+                           int toward_unstable, double lowest, double highest) {
+  const bool nominal_stable = stable(nominal);
+  const double step =
+      nominal_stable ? (toward_unstable > 0 ? 2.0 : 0.5) : (toward_unstable > 0 ? 0.5 : 2.0);
+  double good = nominal, bad = nominal;
+  bool found = false;
+  double p = nominal;
+  for (int i = 0; i < kScanSteps; ++i) {
+    const double next = p * step;
+    if (next < lowest || next > highest) break;
+    if (stable(next) != nominal_stable) {
+      (nominal_stable ? bad : good) = next;
+      (nominal_stable ? good : bad) = p;
+      found = true;
+      break;
+    }
+    p = next;
+  }
+  if (!found) return std::nullopt;
+  while (std::abs(std::log(good / bad)) > kBisectRel) {
+    const double mid = std::sqrt(good * bad);
+    (stable(mid) ? good : bad) = mid;
+  }
+  return good;
+}
+
+struct SpringSplit {
+  double Ke = 0.0;  // N/m
+  Rational rest;    // N s/m
+};
+
+// Ze = Ke/s + rest when Ze has a simple pole at s = 0.
+std::optional<SpringSplit> split_spring(const Rational& Ze) {
+  const Rational Z = Ze.reduced();
+  if (Z.den().lowest_order() != 1) return std::nullopt;
+  const Polynomial D1 = Z.den().shifted_down(1);
+  const double Ke = Z.num()(0.0) / D1(0.0);
+  return SpringSplit{Ke, (Z - Rational(Polynomial::constant(Ke), Polynomial::s())).reduced()};
+}
+
+}  // namespace
+
+StabilityEdges stability_edges(const SampledPort& port) {
+  StabilityEdges edges;
+  auto with_rate = [&port](double rate) {
+    SampledPort p = port;
+    p.sample_rate = rate;
+    return stable_at(p);
+  };
+  const bool continuous = check_duality(port.Ze, port.Zm, port.mode).closed_loop_stable;
+  if (continuous) {
+    edges.min_sample_rate = edge(with_rate, port.sample_rate, -1, 1e-3, 1e8);
+    if (!edges.min_sample_rate) edges.note = "no sample-rate edge between 1e-3 Hz and 1e8 Hz";
+  } else {
+    edges.note = "unstable in continuous time: no sample rate makes it stable";
+  }
+  if (const auto spring = split_spring(port.Ze)) {
+    edges.stiffness = spring->Ke;
+    auto with_kappa = [&port, &spring](double kappa) {
+      SampledPort p = port;
+      p.Ze = Rational(Polynomial::constant(kappa * spring->Ke), Polynomial::s()) + spring->rest;
+      return stable_at(p);
+    };
+    if (const auto kappa = edge(with_kappa, 1.0, +1, 1e-12, 1e12)) {
+      edges.max_stiffness = *kappa * spring->Ke;
+    } else {
+      edges.note += std::string(edges.note.empty() ? "" : "; ") +
+                    "no stiffness edge within 1e-12..1e12 times Ke";
+    }
+  } else {
+    edges.note += std::string(edges.note.empty() ? "" : "; ") +
+                  "the environment has no spring term Ke/s to scale";
+  }
+  return edges;
+}
+
+std::vector<ScenarioPort> scenario_ports(const scenario::Scenario& s) {
+  std::vector<double> masses(static_cast<std::size_t>(s.axes()), 1.0);
+  if (const auto* port = std::get_if<scenario::PortPlant>(&s.plant)) {
+    std::fill(masses.begin(), masses.end(), port->robot_mass);
+  } else {
+    const auto& arm = std::get<scenario::ArmPlant>(s.plant);
+    const model::ArmParameters p{arm.plant.I1, arm.plant.m2, arm.plant.g};
+    const Eigen::Vector2d x0(s.initial_x.at(0), s.initial_x.at(1));
+    const Eigen::Matrix2d D = model::task_inertia(p, model::inverse_kinematics(x0));
+    for (std::size_t i = 0; i < masses.size() && i < 2; ++i) {
+      masses[i] = D(static_cast<int>(i), static_cast<int>(i));
+    }
+  }
+  std::vector<ScenarioPort> ports;
+  for (const auto& stage : s.stages) {
+    for (std::size_t i = 0; i < stage.axes.size(); ++i) {
+      const auto& axis = stage.axes[i];
+      SampledPort p;
+      p.robot_mass = masses.at(i);
+      p.Ze = axis.environment.Z;
+      p.Zm = axis.manipulator.Z;
+      p.zm_text = axis.manipulator.text;
+      p.pointer = axis.manipulator.pointer;
+      p.mode = axis.mode;
+      p.sample_rate = s.controller.sample_rate;
+      p.method = s.controller.zrem;
+      ports.push_back({stage.name, static_cast<int>(i) + 1, std::move(p)});
+    }
+  }
+  return ports;
+}
+
+}  // namespace hic::analysis

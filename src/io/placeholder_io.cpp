@@ -1,2 +1,0 @@
-// Removed once this layer has a source file of its own.
-namespace hic { [[maybe_unused]] static int placeholder_io = 0; }

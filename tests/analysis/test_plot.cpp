@@ -1,0 +1,109 @@
+// gnuplot scripts and rendering (image content is checked in tests/cli/plot with Python).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "analysis/plot.h"
+#include "analysis/plot_figures.h"
+#include "common/error.h"
+#include "io/trace_reader.h"
+
+namespace hic::analysis {
+namespace {
+
+Trace sample_trace(int rows) {
+  std::string text = "t,stage,x1,xm1,F1\n";
+  for (int i = 0; i < rows; ++i) {
+    const double t = 0.01 * i;
+    text += std::to_string(t) + "," + (t < 0.5 * 0.01 * rows ? "approach" : "press") + "," +
+            std::to_string(std::sin(t)) + "," + std::to_string(t) + "," + std::to_string(2 * t) +
+            "\n";
+  }
+  return parse_trace(text, "sample.csv");
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
+  return n;
+}
+
+TEST(Plot, ScriptCarriesTheDataAndTheStageBoundaries) {
+  const Figure f = trace_figure(sample_trace(100), {"x1", "xm1"}, "t", "test");
+  ASSERT_EQ(f.panels.size(), 1u);
+  EXPECT_EQ(f.panels[0].ylabel, "position x1, xm1 (m)");
+  EXPECT_EQ(f.panels[0].xlabel, "time t (s)");
+  ASSERT_EQ(f.panels[0].markers.size(), 2u);  // approach at 0, press at 0.5
+  EXPECT_EQ(f.panels[0].markers[1].label, "press");
+  EXPECT_NEAR(f.panels[0].markers[1].x, 0.5, 1e-12);
+  const std::string script = gnuplot_script(f, "out.svg");
+  EXPECT_NE(script.find("set terminal svg"), std::string::npos);
+  EXPECT_EQ(count(script, "EOD\n"), 4u);  // two datablocks, opening and closing lines
+  EXPECT_EQ(count(script, "nohead"), 2u);
+  // every row of both series is in the script: 100 lines per datablock
+  const auto start = script.find("$d0_0 << EOD\n");
+  const auto end = script.find("EOD\n", start + 12);
+  EXPECT_EQ(std::count(script.begin() + start, script.begin() + end, '\n'), 101);
+  EXPECT_NE(gnuplot_script(f, "out.PNG").find("pngcairo"), std::string::npos);
+  EXPECT_THROW(gnuplot_script(f, "out.pdf"), InputError);
+}
+
+TEST(Plot, UnknownColumnSuggestsTheNearest) {
+  try {
+    trace_figure(sample_trace(10), {"x2"}, "t", "");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("did you mean 'x1'"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(trace_figure(sample_trace(10), {"stage"}, "t", ""), InputError);
+  EXPECT_THROW(peg_figure(14, sample_trace(10), std::nullopt), InputError);
+}
+
+TEST(Plot, UnitsFromColumnNames) {
+  EXPECT_EQ(column_unit("F12"), "N");
+  EXPECT_EQ(column_unit("vm2"), "m/s");
+  EXPECT_EQ(column_unit("q1"), "rad");
+  EXPECT_EQ(column_unit("contact"), "");
+  EXPECT_EQ(axis_label({"x1", "F1"}), "x1, F1");  // mixed units: just the names
+}
+
+TEST(Plot, RendersPngAndSvg) {
+  const auto dir = std::filesystem::temp_directory_path() / "hic-test-plot";
+  std::filesystem::create_directories(dir);
+  const Figure f = trace_figure(sample_trace(500), {"x1", "xm1"}, "t", "test");
+  for (const char* name : {"a.png", "a.svg"}) {
+    const auto path = (dir / name).string();
+    render_figure(f, path);
+    std::ifstream in(path, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_GT(bytes.size(), 5000u) << name;  // an empty 900x600 canvas is ~3 KB as PNG
+    if (std::string(name) == "a.png") {
+      EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+    } else {
+      EXPECT_NE(bytes.find("<svg"), std::string::npos);
+      EXPECT_NE(bytes.find("</svg>"), std::string::npos);
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Plot, MissingGnuplotIsAnIoError) {
+  ::setenv("HIC_GNUPLOT", "/nonexistent/gnuplot", 1);
+  const Figure f = trace_figure(sample_trace(10), {"x1"}, "t", "");
+  const auto path = (std::filesystem::temp_directory_path() / "hic-test-missing.svg").string();
+  try {
+    render_figure(f, path);
+    ADD_FAILURE() << "no error";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("gnuplot-nox"), std::string::npos) << e.what();
+  }
+  ::unsetenv("HIC_GNUPLOT");
+  EXPECT_FALSE(std::filesystem::exists(path));
+}
+
+}  // namespace
+}  // namespace hic::analysis

@@ -1,0 +1,14 @@
+# The simulation engine against closed forms, the duality table, guards and the peg task.
+hic_add_gtest(NAME test_sim
+  SOURCES
+    test_arm_inner_loop.cpp
+    test_breakpoints.cpp
+    test_contact_events.cpp
+    test_determinism.cpp
+    test_discrete_filter.cpp
+    test_duality_steady_state.cpp
+    test_guards_outcomes.cpp
+    test_notch.cpp
+    test_peg_in_hole.cpp
+    test_port_closed_forms.cpp
+  LIBS hic_sim hic_io)
