@@ -11,29 +11,11 @@
 #include "algebra/state_space.h"
 #include "common/error.h"
 #include "model/revolute_prismatic_arm.h"
+#include "sim/environment_split.h"
 #include "sim/zrem_realization.h"
 
 namespace hic::analysis {
 namespace {
-
-struct EnvironmentSplit {
-  double Me = 0.0;  // kg
-  Rational Zr;      // proper, N s/m
-};
-
-// Ze = Me s + Zr with Zr proper, as the port plant splits it (sim/port_plant.cpp).
-EnvironmentSplit split_environment(const SampledPort& port) {
-  const Rational Z = port.Ze.reduced();
-  if (Z.relative_degree() >= 0) return {0.0, Z};
-  const SplitResult split = split_inertia(Z);
-  if (Z.relative_degree() < -1 || !split.split) {
-    throw InputError("environment impedance " + Z.to_string() +
-                         " cannot be a port's environment: it must be proper or carry one "
-                         "positive inertial term Me*s",
-                     {"", port.pointer, std::nullopt});
-  }
-  return {split.split->M, split.split->Zrem};
-}
 
 // A row vector over the closed-loop state, and one over the commands.
 struct Signal {
@@ -69,7 +51,7 @@ Signal unit_input(const Layout& l, int index) {
 
 // Continuous plant p = [x, v, z]: x' = v, (m_r + Me) v' = u - Cz z - Dz v, z' = Az z + Bz v
 // (v_e = F_e = 0: they are not commands and do not move eigenvalues).
-StateSpace continuous_plant(double m_r, const EnvironmentSplit& env, const StateSpace& zr) {
+StateSpace continuous_plant(double m_r, const sim::EnvironmentSplit& env, const StateSpace& zr) {
   const int nz = zr.order();
   const int np = 2 + nz;
   const double m = m_r + env.Me;
@@ -101,7 +83,8 @@ SampledLoop build_sampled_loop(const SampledPort& port) {
   const double T = 1.0 / port.sample_rate;
   const sim::ZremRealization r =
       sim::realize_zrem(port.Zm, port.zm_text, T, port.method, port.pointer);
-  const EnvironmentSplit env = split_environment(port);
+  const sim::EnvironmentSplit env =
+      sim::split_environment(port.Ze, port.Ze.to_string(), port.pointer);
   const StateSpace zr = to_state_space(env.Zr);
   const StateSpace plant = discretize_zoh(continuous_plant(port.robot_mass, env, zr), T);
   const StateSpace& rest = r.discrete;

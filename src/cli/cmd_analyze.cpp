@@ -30,17 +30,6 @@ struct AnalyzeCliOptions {
   bool no_edges = false;
 };
 
-scenario::ParameterMap parse_parameters(const std::vector<std::string>& assignments) {
-  scenario::ParameterMap parameters;
-  for (const auto& text : assignments) {
-    auto [name, value] = io::parse_parameter_assignment(text);
-    if (!parameters.emplace(name, value).second) {
-      throw InputError("--param: parameter '" + name + "' is given twice");
-    }
-  }
-  return parameters;
-}
-
 void write_csv(const analysis::AnalysisReport& report, const AnalyzeCliOptions& cli) {
   const auto grid = analysis::log_grid(cli.from, cli.to, cli.points);
   const auto table = analysis::bode_table(report, grid, !cli.no_sampled_response);
@@ -58,7 +47,8 @@ void write_csv(const analysis::AnalysisReport& report, const AnalyzeCliOptions& 
 int run_analyze(const AnalyzeCliOptions& cli) {
   // Check the grid before the work, so that a bad option fails fast.
   if (!cli.csv.empty()) analysis::log_grid(cli.from, cli.to, cli.points);
-  const auto scenario = io::load_scenario(cli.scenario, parse_parameters(cli.parameters));
+  const auto scenario =
+      io::load_scenario(cli.scenario, io::parse_parameter_assignments(cli.parameters));
   analysis::AnalyzeOptions options;
   options.edges = !cli.no_edges;
   const auto report = analysis::analyze_scenario(scenario, options);

@@ -48,17 +48,6 @@ struct Check {
   bool ok() const { return result.ok() && (!sampled || sampled->ok()); }
 };
 
-scenario::ParameterMap parse_parameters(const std::vector<std::string>& assignments) {
-  scenario::ParameterMap parameters;
-  for (const auto& text : assignments) {
-    auto [name, value] = io::parse_parameter_assignment(text);
-    if (!parameters.emplace(name, value).second) {
-      throw InputError("--param: parameter '" + name + "' is given twice");
-    }
-  }
-  return parameters;
-}
-
 Check make_check(std::optional<std::string> stage, int axis, std::string environment_text,
                  Rational environment, std::string manipulator_text, Rational manipulator,
                  ControlMode mode) {
@@ -81,7 +70,8 @@ Check make_check(std::optional<std::string> stage, int axis, std::string environ
 }
 
 std::vector<Check> checks_of_scenario(const CheckDualityOptions& options) {
-  const auto scenario = io::load_scenario(options.scenario, parse_parameters(options.parameters));
+  const auto scenario =
+      io::load_scenario(options.scenario, io::parse_parameter_assignments(options.parameters));
   std::vector<Check> checks;
   for (const auto& stage : scenario.stages) {
     for (std::size_t i = 0; i < stage.axes.size(); ++i) {
@@ -119,7 +109,7 @@ std::vector<Check> checks_of_options(const CheckDualityOptions& options) {
     throw InputError(
         "give a SCENARIO file, or all of --env, --manipulator and --mode (see --help)");
   }
-  const auto parameters = parse_parameters(options.parameters);
+  const auto parameters = io::parse_parameter_assignments(options.parameters);
   // One statement each: the errors come in the order of the options.
   Rational environment = parse_option_impedance("--env", options.environment, parameters);
   Rational manipulator = parse_option_impedance("--manipulator", options.manipulator, parameters);

@@ -35,14 +35,8 @@ class WriterSink final : public sim::TraceSink {
   io::TraceWriter& writer_;
 };
 
-scenario::ParameterMap parse_overrides(const std::vector<std::string>& params) {
-  scenario::ParameterMap overrides;
-  for (const auto& p : params) overrides.insert(io::parse_parameter_assignment(p));
-  return overrides;
-}
-
 int run_scenario(const RunOptions& o) {
-  const scenario::ParameterMap overrides = parse_overrides(o.params);
+  const scenario::ParameterMap overrides = io::parse_parameter_assignments(o.params);
   const scenario::Scenario s = o.scenario.empty() ? io::load_default_scenario(overrides)
                                                   : io::load_scenario(o.scenario, overrides);
   sim::Simulation simulation(s);

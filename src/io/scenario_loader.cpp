@@ -224,6 +224,17 @@ Scenario load_scenario(const std::string& path, const ParameterMap& overrides) {
   return parse_scenario(read_json_file(path), path, overrides);
 }
 
+scenario::ParameterMap parse_parameter_assignments(const std::vector<std::string>& texts) {
+  scenario::ParameterMap parameters;
+  for (const auto& text : texts) {
+    auto [name, value] = parse_parameter_assignment(text);
+    if (!parameters.emplace(name, value).second) {
+      throw InputError("--param: parameter '" + name + "' is given twice");
+    }
+  }
+  return parameters;
+}
+
 std::pair<std::string, double> parse_parameter_assignment(std::string_view text) {
   const std::size_t eq = text.find('=');
   const std::string shown = "'" + std::string(text) + "'";

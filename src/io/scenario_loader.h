@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -30,6 +31,9 @@ scenario::Scenario parse_scenario(const nlohmann::json& document, const std::str
 // "NAME=VALUE" (the CLI's --param) -> {NAME, VALUE}; VALUE is a finite number. Throws
 // InputError naming the text otherwise.
 std::pair<std::string, double> parse_parameter_assignment(std::string_view text);
+
+// Every --param of a command line; a parameter given twice is an InputError.
+scenario::ParameterMap parse_parameter_assignments(const std::vector<std::string>& texts);
 
 // Whether `name` may name a parameter or a latch: [A-Za-z_][A-Za-z0-9_]*, not s, t, ts, pi,
 // q1, q2, not a measured-signal name x<i>, v<i>, F<i>, xm<i>, vm<i>, Fm<i> and not a function

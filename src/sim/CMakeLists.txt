@@ -14,6 +14,7 @@ target_sources(hic_sim PRIVATE
   axis_law.cpp
   cvode_integrator.cpp
   discrete_filter.cpp
+  environment_split.cpp
   guard.cpp
   outcome.cpp
   plant_factory.cpp

@@ -1,35 +1,10 @@
 #include "sim/port_plant.h"
 
-#include "algebra/realization.h"
-#include "common/error.h"
+#include "sim/environment_split.h"
 #include "sim/signal_breakpoints.h"
 
 namespace hic::sim {
 namespace {
-
-struct EnvironmentSplit {
-  double Me = 0.0;
-  Rational Zr;
-};
-
-// Ze = Me s + Zr with Zr proper; Me = 0 when Ze is already proper.
-EnvironmentSplit split_environment(const scenario::Impedance& Ze) {
-  const Rational Z = Ze.Z.reduced();
-  if (Z.relative_degree() >= 0) return {0.0, Z};
-  if (Z.relative_degree() < -1) {
-    throw InputError("environment impedance " + Ze.text + " is improper by " +
-                         std::to_string(-Z.relative_degree()) +
-                         " powers of s; a port can carry one inertial term Me*s at most",
-                     {"", Ze.pointer, std::nullopt});
-  }
-  const SplitResult split = split_inertia(Z);
-  if (!split.split) {
-    throw InputError("environment impedance " + Ze.text + ": " + split.reason +
-                         " (an environment mass must be positive)",
-                     {"", Ze.pointer, std::nullopt});
-  }
-  return {split.split->M, split.split->Zrem};
-}
 
 std::unique_ptr<expr::SignalFunction> source(const std::optional<scenario::Signal>& spec,
                                              expr::SymbolTable& symbols, std::uint64_t seed) {
@@ -45,7 +20,8 @@ PortPlant::PortPlant(const scenario::Scenario& scenario, expr::SymbolTable& symb
     const auto& env = port.environment[i];
     Axis axis;
     axis.robot_mass = port.robot_mass;
-    EnvironmentSplit split = split_environment(env.impedance);
+    const EnvironmentSplit split =
+        split_environment(env.impedance.Z, env.impedance.text, env.impedance.pointer);
     axis.Me = split.Me;
     axis.Zr = to_state_space(split.Zr);
     axis.v_e = source(env.velocity, symbols, scenario.seed);

@@ -1,21 +1,6 @@
 #!/usr/bin/env bash
 # CLI test of `hic-sim analyze`. Usage: test_analyze.sh HIC_SIM SOURCE_DIR
-set -u
-HIC_SIM=$1
-SRC=$2
-PY=/usr/bin/python3
-WORK=$(mktemp -d)
-trap 'rm -rf "$WORK"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-expect_exit() {
-  local want=$1; shift
-  "$HIC_SIM" analyze "$@" >"$WORK/out" 2>"$WORK/err"
-  local got=$?
-  [ "$got" -eq "$want" ] || fail "analyze $* exited $got, expected $want; stderr: $(cat "$WORK/err")"
-}
-expect_in() { grep -qF -- "$2" "$1" || fail "'$2' not in $1: $(head -c 2000 "$1")"; }
-
+source "$(dirname "$0")/../cli_test_lib.sh" analyze "$1" "${2:-}"
 FIG6=$SRC/scenarios/fig6_capacitive_notch.json
 TOOL=$SRC/tests/analysis/scenarios/tool_resonance_port.json
 
@@ -71,5 +56,4 @@ expect_exit 2 "$FIG6" --csv "$WORK/g.csv" --from 10 --to 1
 expect_in "$WORK/err" "--from"
 expect_exit 2 "$WORK/missing.json"
 
-[ "$failures" -eq 0 ] && echo "all analyze CLI checks passed"
-exit $((failures > 0))
+finish

@@ -1,28 +1,7 @@
 #!/usr/bin/env bash
 # CLI test of `hic-sim check-duality`. Usage: test_check_duality.sh HIC_SIM SOURCE_DIR
-set -u
-HIC_SIM=$1
-SRC=$2
-case $HIC_SIM in */*) HIC_SIM=$(cd "$(dirname "$HIC_SIM")" && pwd)/$(basename "$HIC_SIM") ;; esac
-PY=/usr/bin/python3
-WORK=$(mktemp -d)
-trap 'rm -rf "$WORK"' EXIT
-failures=0
+source "$(dirname "$0")/../cli_test_lib.sh" check-duality "$1" "${2:-}"
 S=$SRC/scenarios
-
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-
-# expect_exit CODE ARGS...: runs hic-sim check-duality ARGS; stdout/stderr in $WORK/out, err.
-expect_exit() {
-  local want=$1; shift
-  "$HIC_SIM" check-duality "$@" >"$WORK/out" 2>"$WORK/err"
-  local got=$?
-  [ "$got" -eq "$want" ] || fail "check-duality $* exited $got, expected $want; stderr: $(cat "$WORK/err")"
-}
-
-expect_in() {  # expect_in FILE TEXT
-  grep -qF -- "$2" "$1" || fail "'$2' not in $1: $(cat "$1")"
-}
 
 # check_json PYTHON-CONDITION: evaluated with `r` = the parsed --json output of the last run.
 check_json() {
@@ -101,8 +80,4 @@ expect_exit 0 --help
 expect_in "$WORK/out" "Examples:"
 expect_in "$WORK/out" "hic-sim check-duality --env"
 
-if [ "$failures" -ne 0 ]; then
-  echo "$failures failure(s)"
-  exit 1
-fi
-echo "all check-duality CLI checks passed"
+finish

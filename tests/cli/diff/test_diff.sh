@@ -1,27 +1,6 @@
 #!/usr/bin/env bash
 # CLI test of `hic-sim diff`. Usage: test_diff.sh HIC_SIM SOURCE_DIR
-set -u
-HIC_SIM=$1
-case $HIC_SIM in */*) HIC_SIM=$(cd "$(dirname "$HIC_SIM")" && pwd)/$(basename "$HIC_SIM") ;; esac
-PY=/usr/bin/python3
-WORK=$(mktemp -d)
-trap 'rm -rf "$WORK"' EXIT
-failures=0
-
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-
-# expect_exit CODE ARGS...: runs hic-sim diff ARGS, keeps stdout/stderr in $WORK/out, $WORK/err.
-expect_exit() {
-  local want=$1; shift
-  "$HIC_SIM" diff "$@" >"$WORK/out" 2>"$WORK/err"
-  local got=$?
-  [ "$got" -eq "$want" ] || fail "diff $* exited $got, expected $want; stderr: $(cat "$WORK/err")"
-}
-
-expect_in() {  # expect_in FILE TEXT
-  grep -qF -- "$2" "$1" || fail "'$2' not in $1: $(cat "$1")"
-}
-
+source "$(dirname "$0")/../cli_test_lib.sh" diff "$1" "${2:-}"
 cd "$WORK"
 printf 't,stage,x1,F1\n0,free,0,0\n0.5,free,0.25,1e-12\n1,contact,0.5,-2e-12\n' >expected.csv
 printf 't,stage,x1,F1\n0,free,0,0\n0.5,free,0.25,1e-12\n1,contact,0.5,-2e-12' >same.csv
@@ -92,8 +71,4 @@ expect_exit 0 --help
 expect_in out "hic-sim diff golden/peg.csv out/peg.csv"
 expect_in out "Exit status: 0 same within tolerance, 1 different, 2 unreadable input"
 
-if [ "$failures" -ne 0 ]; then
-  echo "$failures check(s) failed"
-  exit 1
-fi
-echo "all hic-sim diff CLI checks passed"
+finish

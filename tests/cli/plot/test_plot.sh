@@ -1,22 +1,7 @@
 #!/usr/bin/env bash
 # CLI test of `hic-sim plot`. Usage: test_plot.sh HIC_SIM SOURCE_DIR
-set -u
-HIC_SIM=$1
-SRC=$2
-PY=/usr/bin/python3
+source "$(dirname "$0")/../cli_test_lib.sh" plot "$1" "${2:-}"
 CHECK=$SRC/tests/cli/plot/check_image.py
-WORK=$(mktemp -d)
-trap 'rm -rf "$WORK"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-expect_exit() {
-  local want=$1; shift
-  "$HIC_SIM" plot "$@" >"$WORK/out" 2>"$WORK/err"
-  local got=$?
-  [ "$got" -eq "$want" ] || fail "plot $* exited $got, expected $want; stderr: $(cat "$WORK/err")"
-}
-expect_in() { grep -qF -- "$2" "$1" || fail "'$2' not in $1: $(head -c 2000 "$1")"; }
-
 cd "$WORK"
 # Two runs of Fig. 5 with 60 and 600 rows (output.every via the sample rate, not the data).
 "$HIC_SIM" run "$SRC/scenarios/fig5_resistive_position.json" -o long.csv >/dev/null || fail "run"
@@ -60,5 +45,4 @@ HIC_GNUPLOT=/nonexistent/gnuplot expect_exit 3 long.csv --columns v1 -o x.svg
 expect_in "$WORK/err" "gnuplot-nox"
 [ ! -e x.svg ] || fail "x.svg left behind by a failed plot"
 
-[ "$failures" -eq 0 ] && echo "all plot CLI checks passed"
-exit $((failures > 0))
+finish

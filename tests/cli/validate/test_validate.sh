@@ -1,27 +1,6 @@
 #!/usr/bin/env bash
 # CLI test of `hic-sim validate`. Usage: test_validate.sh HIC_SIM SOURCE_DIR
-set -u
-HIC_SIM=$1
-SRC=$2
-case $HIC_SIM in */*) HIC_SIM=$(cd "$(dirname "$HIC_SIM")" && pwd)/$(basename "$HIC_SIM") ;; esac
-PY=/usr/bin/python3
-WORK=$(mktemp -d)
-trap 'rm -rf "$WORK"' EXIT
-failures=0
-
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-
-expect_exit() {
-  local want=$1; shift
-  "$HIC_SIM" validate "$@" >"$WORK/out" 2>"$WORK/err"
-  local got=$?
-  [ "$got" -eq "$want" ] || fail "validate $* exited $got, expected $want; stderr: $(cat "$WORK/err")"
-}
-
-expect_in() {  # expect_in FILE TEXT
-  grep -qF -- "$2" "$1" || fail "'$2' not in $1: $(cat "$1")"
-}
-
+source "$(dirname "$0")/../cli_test_lib.sh" validate "$1" "${2:-}"
 # Every shipped scenario is valid, from any working directory (the schema is embedded).
 cd "$WORK"
 shipped=("$SRC"/scenarios/*.json)
@@ -59,8 +38,4 @@ expect_exit 2  # no file: usage error
 expect_exit 0 --help
 expect_in "$WORK/out" "Examples:"
 
-if [ "$failures" -ne 0 ]; then
-  echo "$failures failure(s)"
-  exit 1
-fi
-echo "all validate CLI checks passed"
+finish
