@@ -7,6 +7,7 @@ target_sources(hic_sim PRIVATE
   computed_torque_controller.cpp
   joint_bounds.cpp
   joint_controller.cpp
+  joint_stops.cpp
   joint_tracking.cpp
   reaching_condition.cpp
   reference_model.cpp

@@ -50,6 +50,10 @@ ArmPlant::ArmPlant(const scenario::Scenario& s) {
   initial_state(y.data());
   if (surface_)
     mode_ = model::initial_mode(*surface_, p_of(y.data()), pd_of(y.data()), tip_load(y.data()));
+  if (arm.joint_limits) {
+    stops_.emplace(*arm.joint_limits, arm_);
+    stops_->initialise(q_of(y.data()));
+  }
 }
 
 void ArmPlant::initial_state(double* y) const {
@@ -79,9 +83,10 @@ bool ArmPlant::derivative(double, const double* y, double* ydot) const {
   const Eigen::Vector2d q = q_of(y), qd = qd_of(y);
   if (model::is_singular(q)) return false;
   const Eigen::Vector2d F = spring_force(y);
-  // M qdd = u - C - G - J^T F
-  const Eigen::Vector2d qdd =
-      model::joint_acceleration(arm_, q, qd, u_ - model::jacobian(q).transpose() * F);
+  // M qdd = u - C - G - J^T F + tau_stops
+  Eigen::Vector2d tau = u_ - model::jacobian(q).transpose() * F;
+  if (stops_) tau += stops_->torque(q, qd);
+  const Eigen::Vector2d qdd = model::joint_acceleration(arm_, q, qd, tau);
   Eigen::Vector2d contact = Eigen::Vector2d::Zero();
   if (surface_) contact = model::contact_force(*surface_, mode_, p_of(y), pd_of(y));
   // m_t pdd = F + F_contact + m_t g
@@ -91,19 +96,24 @@ bool ArmPlant::derivative(double, const double* y, double* ydot) const {
   return true;
 }
 
+// Root functions: the surface's of the current contact mode, then the joint stops'.
 int ArmPlant::root_count() const {
-  return surface_ ? model::root_count(mode_) : 0;
+  return surface_roots() + (stops_ ? JointStops::kRootCount : 0);
 }
 
 void ArmPlant::roots(double, const double* y, double* g) const {
   if (surface_) model::root_functions(*surface_, mode_, p_of(y), pd_of(y), g);
+  if (stops_) stops_->roots(q_of(y), qd_of(y), g + surface_roots());
 }
 
 bool ArmPlant::on_roots(double, double* y, const int* directions) {
-  if (!surface_) return false;
+  bool changed = false;
+  const int n_surface = surface_roots();
+  if (stops_) changed = stops_->on_roots(directions + n_surface);
+  if (!surface_) return changed;
   const model::ContactMode next =
       model::next_mode(*surface_, mode_, p_of(y), pd_of(y), directions, tip_load(y));
-  const bool changed = !(next == mode_);
+  changed = changed || !(next == mode_);
   mode_ = next;
   return changed;
 }
@@ -133,6 +143,8 @@ void ArmPlant::hold_joint_torque(const Eigen::Vector2d& u) {
 }
 
 void ArmPlant::apply_torque_limit() {
+  saturated_now_ = false;
+  if (stops_ && stops_->engaged_mask() != 0) ++stop_samples_;
   if (!torque_limit_) return;
   bool saturated = false;
   for (int j = 0; j < 2; ++j) {
@@ -143,15 +155,25 @@ void ArmPlant::apply_torque_limit() {
     }
   }
   if (saturated) ++saturated_samples_;
+  saturated_now_ = saturated;
 }
 
 std::vector<std::string> ArmPlant::extra_columns() const {
-  return {"q1", "q2", "u1", "u2", "p1", "p2", "contact"};
+  return {"q1", "q2", "u1", "u2", "p1", "p2", "contact", "limits"};
 }
 
 void ArmPlant::extra_values(double, const double* y, double* out) const {
-  const double values[7] = {y[0], y[1], u_[0], u_[1], y[4], y[5], static_cast<double>(mode_.face)};
-  std::copy(values, values + 7, out);
+  // limits: the joint stops' engaged_mask(), plus 16 when the torque limit clipped u.
+  const int limits = (stops_ ? stops_->engaged_mask() : 0) + (saturated_now_ ? 16 : 0);
+  const double values[8] = {y[0],
+                            y[1],
+                            u_[0],
+                            u_[1],
+                            y[4],
+                            y[5],
+                            static_cast<double>(mode_.face),
+                            static_cast<double>(limits)};
+  std::copy(values, values + 8, out);
 }
 
 void ArmPlant::extra_symbols(const double* y, double* q) const {
@@ -171,8 +193,14 @@ std::vector<std::pair<std::string, double>> ArmPlant::final_values(const double*
 }
 
 std::vector<std::string> ArmPlant::warnings() const {
-  if (saturated_samples_ == 0) return {};
-  return {"torque limit active in " + std::to_string(saturated_samples_) + " samples"};
+  std::vector<std::string> out;
+  if (saturated_samples_ > 0) {
+    out.push_back("torque limit active in " + std::to_string(saturated_samples_) + " samples");
+  }
+  if (stop_samples_ > 0) {
+    out.push_back("a joint on its limit stop in " + std::to_string(stop_samples_) + " samples");
+  }
+  return out;
 }
 
 }  // namespace hic::sim

@@ -17,6 +17,7 @@
 #include "model/surface_with_hole.h"
 #include "scenario/scenario.h"
 #include "sim/controlled_plant.h"
+#include "sim/joint_stops.h"
 
 namespace hic::sim {
 
@@ -58,9 +59,13 @@ class ArmPlant final : public ControlledPlant {
   std::optional<model::SurfaceParameters> surface_;
   std::optional<std::vector<double>> torque_limit_;
   model::ContactMode mode_;
+  std::optional<JointStops> stops_;
+  int surface_roots() const { return surface_ ? model::root_count(mode_) : 0; }
   Eigen::Vector2d u_ = Eigen::Vector2d::Zero();  // N m, N: held joint actuation
   Eigen::Vector2d x0_, v0_;
   long saturated_samples_ = 0;
+  bool saturated_now_ = false;  // the held torque was clipped at this sample
+  long stop_samples_ = 0;       // samples with a joint on a stop
 };
 
 }  // namespace hic::sim

@@ -8,6 +8,7 @@ hic_add_gtest(NAME test_sim
     test_discrete_filter.cpp
     test_duality_steady_state.cpp
     test_guards_outcomes.cpp
+    test_joint_stops.cpp
     test_notch.cpp
     test_peg_in_hole.cpp
     test_port_closed_forms.cpp
