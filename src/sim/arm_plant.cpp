@@ -132,17 +132,18 @@ void ArmPlant::measure(double, const double* y, Sensors& out) const {
 
 void ArmPlant::actuate(double, const double* y, const double* a, const Sensors& measured) {
   // u = J^T (D a + h + F) with the controller's model                             (eq. 3)
-  u_ = model::inner_loop_torque(q_of(y), qd_of(y), Eigen::Vector2d(a[0], a[1]),
-                                Eigen::Vector2d(measured.F[0], measured.F[1]), controller_);
-  apply_torque_limit();
+  hold(model::inner_loop_torque(q_of(y), qd_of(y), Eigen::Vector2d(a[0], a[1]),
+                                Eigen::Vector2d(measured.F[0], measured.F[1]), controller_));
 }
 
 void ArmPlant::hold_joint_torque(const Eigen::Vector2d& u) {
-  u_ = u;
-  apply_torque_limit();
+  hold(u);
 }
 
-void ArmPlant::apply_torque_limit() {
+// The actuation held until the next sample, clipped to the torque limit; counts the samples
+// in which the torque limit or a joint stop binds (summary warnings).
+void ArmPlant::hold(const Eigen::Vector2d& u) {
+  u_ = u;
   saturated_now_ = false;
   if (stops_ && stops_->engaged_mask() != 0) ++stop_samples_;
   if (!torque_limit_) return;

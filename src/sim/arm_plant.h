@@ -49,7 +49,7 @@ class ArmPlant final : public ControlledPlant {
   static Eigen::Vector2d joint_velocity(const double* y) { return {y[2], y[3]}; }  // rad/s, m/s
 
  private:
-  void apply_torque_limit();
+  void hold(const Eigen::Vector2d& u);
 
   Eigen::Vector2d spring_force(const double* y) const;  // F, N
   model::TipLoad tip_load(const double* y) const;
