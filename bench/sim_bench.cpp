@@ -10,7 +10,7 @@
 
 #include "io/scenario_loader.h"
 #include "io/trace_writer.h"
-#include "sim/simulation.h"
+#include "engine/simulation.h"
 
 namespace {
 

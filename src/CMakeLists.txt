@@ -3,7 +3,10 @@
 # algebra   polynomials, rational functions, impedance classes, the impedance DSL, duality
 # model     plant models: the revolute-prismatic arm, contact geometry
 # expr      expressions of time and signals (muparser) for commands and guards
-# sim       CVODE integrator, plants, controllers, stage machine, the simulation loop
+# design    design math both simulation and analysis use (environment split, Zrem realisation)
+# plants    the continuous plants (one-DOF ports, the revolute-prismatic arm, contact)
+# control   the HIC outer-loop laws and the joint-space controllers (VSMFC, computed torque)
+# engine    the sample loop, stage machine, guards and integrators
 # scenario  the scenario data model (plain structs, no JSON)
 # io        scenario loading and schema validation, trace writing and reading
 # analysis  trace comparison, frequency responses, sampled-data stability
@@ -21,14 +24,15 @@ function(hic_add_layer name)
   target_link_libraries(hic_${name} PUBLIC hic_common)
 endfunction()
 
-foreach(layer algebra model expr scenario sim io analysis)
+foreach(layer algebra model expr scenario design plants control engine io analysis)
   hic_add_layer(${layer})
   add_subdirectory(${layer})
 endforeach()
 
 add_library(hic_core INTERFACE)
 add_library(hic::core ALIAS hic_core)
-target_link_libraries(hic_core INTERFACE hic_algebra hic_model hic_expr hic_scenario hic_sim
+target_link_libraries(hic_core INTERFACE hic_algebra hic_model hic_expr hic_scenario hic_design
+                                         hic_plants hic_control hic_engine
                                          hic_io hic_analysis)
 
 add_subdirectory(cli)

@@ -11,8 +11,8 @@
 #include "algebra/state_space.h"
 #include "common/error.h"
 #include "model/revolute_prismatic_arm.h"
-#include "sim/environment_split.h"
-#include "sim/zrem_realization.h"
+#include "design/environment_split.h"
+#include "design/zrem_realization.h"
 
 namespace hic::analysis {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/run_summary.h"
+#include "engine/run_summary.h"
 
 namespace hic::io {
 

@@ -142,12 +142,13 @@ void read_settings(const JsonObject& top, Scenario& scenario) {
   if (top.has("solver")) {
     const JsonObject s(reader, top.require("solver"), top.pointer("solver"),
                        {"method", "rtol", "atol", "max_step"}, "the solver");
-    scenario.solver.method = s.choice_or("method", {"adams", "bdf"}, 0) == 0
-                                 ? SolverSpec::Method::Adams
-                                 : SolverSpec::Method::Bdf;
-    scenario.solver.rtol = s.number_or("rtol", 1e-8, NumberRule::Positive);
-    scenario.solver.atol = s.number_or("atol", 1e-10, NumberRule::Positive);
-    scenario.solver.max_step = s.number_or("max_step", 0.0, NumberRule::NonNegative);
+    const SolverSpec defaults;
+    scenario.solver.method = static_cast<SolverSpec::Method>(s.choice_or(
+        "method", {std::begin(scenario::kSolverMethodNames), std::end(scenario::kSolverMethodNames)},
+        static_cast<std::size_t>(defaults.method)));
+    scenario.solver.rtol = s.number_or("rtol", defaults.rtol, NumberRule::Positive);
+    scenario.solver.atol = s.number_or("atol", defaults.atol, NumberRule::Positive);
+    scenario.solver.max_step = s.number_or("max_step", defaults.max_step, NumberRule::NonNegative);
   }
   if (top.has("output")) {
     const JsonObject o(reader, top.require("output"), top.pointer("output"), {"every"},

@@ -5,8 +5,8 @@
 #include "io/json_pointer.h"
 #include "io/scenario_loader_parts.h"
 #include "scenario/symbols.h"
-#include "sim/joint_bounds.h"
-#include "sim/reaching_condition.h"
+#include "control/joint_bounds.h"
+#include "control/reaching_condition.h"
 
 namespace hic::io::detail {
 

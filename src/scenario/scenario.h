@@ -257,14 +257,19 @@ struct ControllerSpec {
 };
 
 struct SolverSpec {
-  enum class Method { Adams, Bdf };
-  Method method = Method::Adams;
+  // How the plant is advanced between samples (docs/simulation.md, "Integration methods").
+  // Auto picks the fastest scheme that meets the accuracy contract for the plant's class.
+  enum class Method { Auto, ExactZoh, Erk, Adams, Bdf };
+  Method method = Method::Auto;
   // Defaults keep forces within 1e-3 N of a converged run (rtol 1e-10) on the peg-in-the-hole
-  // task (docs/performance.md): measured 5e-4 N.
+  // task (docs/performance.md). The loader and the schema take their defaults from here.
   double rtol = 1e-7;
   double atol = 1e-9;
   double max_step = 0.0;  // s; 0: no limit beyond the sample period
 };
+
+// The scenario file's names of the methods, in the order of SolverSpec::Method.
+inline constexpr const char* kSolverMethodNames[] = {"auto", "exact_zoh", "erk", "adams", "bdf"};
 
 struct OutputSpec {
   int every = 1;  // one trace row per `every` controller samples

@@ -3,4 +3,4 @@ hic_add_gtest(NAME test_analysis_trace_diff
   LIBS hic_analysis hic_io)
 hic_add_gtest(NAME test_analysis_closed_loop
   SOURCES test_closed_loop.cpp test_sampled_data.cpp test_plot.cpp
-  LIBS hic_analysis hic_io hic_sim)
+  LIBS hic_analysis hic_io hic_engine)

@@ -11,7 +11,7 @@
 #include "analysis/closed_loop.h"
 #include "analysis/sampled_data.h"
 #include "io/scenario_loader.h"
-#include "sim/simulation.h"
+#include "engine/simulation.h"
 
 namespace hic::analysis {
 namespace {

@@ -12,4 +12,4 @@ hic_add_gtest(NAME test_sim
     test_notch.cpp
     test_peg_in_hole.cpp
     test_port_closed_forms.cpp
-  LIBS hic_sim hic_io)
+  LIBS hic_engine hic_io)

@@ -13,8 +13,8 @@
 
 #include "io/scenario_loader.h"
 #include "scenario/scenario.h"
-#include "sim/simulation.h"
-#include "sim/trace_sink.h"
+#include "engine/simulation.h"
+#include "engine/trace_sink.h"
 
 namespace hic::sim::test {
 

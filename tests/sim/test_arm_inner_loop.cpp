@@ -6,7 +6,7 @@
 
 #include "arm_test_scenarios.h"
 #include "model/revolute_prismatic_arm.h"
-#include "sim/arm_plant.h"
+#include "plants/arm_plant.h"
 
 namespace hic::sim::test {
 namespace {

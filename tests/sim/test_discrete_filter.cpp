@@ -8,8 +8,8 @@
 
 #include "algebra/impedance_parser.h"
 #include "common/error.h"
-#include "sim/discrete_filter.h"
-#include "sim/zrem_realization.h"
+#include "control/discrete_filter.h"
+#include "design/zrem_realization.h"
 
 namespace hic::sim {
 namespace {

@@ -13,7 +13,7 @@
 #include "io/json_document.h"
 #include "io/scenario_loader.h"
 #include "model/revolute_prismatic_arm.h"
-#include "sim/simulation.h"
+#include "engine/simulation.h"
 
 namespace hic {
 namespace {

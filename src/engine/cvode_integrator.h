@@ -1,0 +1,51 @@
+#pragma once
+// RAII wrapper of one CVODE integrator (SUNDIALS 6: SUNContext, N_Vector, CVODE memory,
+// nonlinear and linear solvers), the reference scheme. Every SUNDIALS return flag goes
+// through one check that throws SolverError with the call's name.
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "engine/integrator.h"
+#include "plants/plant.h"
+#include "scenario/scenario.h"
+
+namespace hic::sim {
+
+class CvodeIntegrator final : public Integrator {
+ public:
+  // Adams-Moulton with fixed-point iteration (non-stiff; the default: the plants here are
+  // mildly stiff at most at the chosen rates) or BDF with Newton and a dense direct solver.
+  CvodeIntegrator(Plant& plant, const scenario::SolverSpec& spec, double t0, const double* y0);
+  ~CvodeIntegrator();
+  CvodeIntegrator(const CvodeIntegrator&) = delete;
+  CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
+
+  const char* method() const override { return bdf_ ? "bdf" : "adams"; }
+  // Restart at a discontinuity (new held actuation, contact mode switch): CVODE must never
+  // integrate across one. The first step is guessed from the last one.
+  void restart(double t, const double* y) override;
+  // Integrates to t_stop exactly (CVODE's stop time), or to the first root.
+  Reached advance(double t_stop) override;
+
+  const double* state() const override;
+  double* state() override;
+  double time() const override { return t_; }
+  const int* root_directions() const override;
+  SolverStats stats() const override;
+
+ private:
+  struct Handles;
+  void accumulate_counters();
+  void set_roots();
+
+  Plant& plant_;
+  std::unique_ptr<Handles> h_;
+  double t_ = 0.0;
+  double max_step_ = 0.0;
+  bool bdf_ = false;
+  int root_count_ = 0;
+  SolverStats totals_;
+};
+
+}  // namespace hic::sim

@@ -1,0 +1,369 @@
+#include "engine/simulation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "common/error.h"
+#include "common/interrupt.h"
+#include "control/joint_controller.h"
+#include "engine/integrator_factory.h"
+#include "engine/stage_machine.h"
+#include "expr/symbol_table.h"
+#include "plants/joint_actuated.h"
+#include "plants/plant_factory.h"
+#include "scenario/symbols.h"
+
+namespace hic::sim {
+namespace {
+
+constexpr int kAxisColumns = 7;     // x v a xm vm F Fm
+constexpr int kAxisSymbols = 6;     // x v F xm vm Fm
+constexpr long kInterruptPoll = 64;  // samples between polls of the stop request
+
+// Names bound in the symbol table: t, the parameters, the measured signals and every latch.
+void define_symbols(const scenario::Scenario& s, expr::SymbolTable& symbols) {
+  symbols.define("t");
+  symbols.define("ts");
+  for (const auto& [name, value] : s.parameters) symbols.define(name, value);
+  for (const auto& name : scenario::measured_symbols(s)) symbols.define(name);
+  for (const auto& stage : s.stages) {
+    for (const auto& latch : stage.latches) symbols.define(latch.name);
+  }
+}
+
+std::string describe_state(const double* y, int n) {
+  std::string out = "[";
+  for (int i = 0; i < n; ++i) out += (i ? ", " : "") + std::to_string(y[i]);
+  return out + "]";
+}
+
+}  // namespace
+
+// Everything one run changes: the symbol table the expressions read, the plant (held
+// actuation, contact mode), the stage machine (current stage, latches, filter states) and
+// a joint-space controller's reference model. Built from the scenario for each run.
+struct Simulation::RunState {
+  expr::SymbolTable symbols;
+  std::unique_ptr<ControlledPlant> plant;
+  std::unique_ptr<StageMachine> machine;
+  // Joint-space controllers (VSMFC, computed torque) replace the HIC laws on a plant that
+  // takes joint torques.
+  std::unique_ptr<JointController> joint;
+  JointActuated* joint_plant = nullptr;
+  std::vector<std::string> extra_columns;
+
+  // Slots of the measured names, per axis: x v F xm vm Fm; then the plant's own (q1 q2).
+  std::vector<double*> slots;
+  double* t_slot = nullptr;
+  std::vector<double> plant_symbols;
+
+  explicit RunState(const scenario::Scenario& s) {
+    define_symbols(s, symbols);
+    t_slot = symbols.find("t");
+    for (const auto& name : scenario::measured_symbols(s)) slots.push_back(symbols.find(name));
+    plant = make_plant(s, symbols);
+    machine = std::make_unique<StageMachine>(s, symbols);
+    extra_columns = plant->extra_columns();
+    plant_symbols.resize(slots.size() - static_cast<std::size_t>(kAxisSymbols * plant->axes()));
+    if (s.controller.joint_space()) attach_joint_controller(s);
+  }
+
+  void attach_joint_controller(const scenario::Scenario& s) {
+    joint_plant = plant->joint_actuated();
+    if (!joint_plant || joint_plant->joints() != 2) {
+      throw InputError("a joint-space controller needs a two-joint arm plant",
+                       {s.file, s.controller.pointer, std::nullopt});
+    }
+    std::vector<double> y0(static_cast<std::size_t>(plant->state_size()));
+    plant->initial_state(y0.data());
+    Eigen::Vector2d q0, qd0;
+    joint_plant->joint_state(y0.data(), q0.data(), qd0.data());
+    joint = make_joint_controller(s, symbols, q0);
+    for (auto& name : joint->columns()) extra_columns.push_back(std::move(name));
+  }
+
+  void publish(double t, const Sensors& m, const AxisCommandValues* c, const double* y) {
+    *t_slot = t;
+    const int n = plant->axes();
+    for (int i = 0; i < n; ++i) {
+      double* const* s = slots.data() + kAxisSymbols * i;
+      *s[0] = m.x[i];
+      *s[1] = m.v[i];
+      *s[2] = m.F[i];
+      *s[3] = c[i].xm;
+      *s[4] = c[i].vm;
+      *s[5] = c[i].Fm;
+    }
+    if (plant_symbols.empty()) return;
+    plant->extra_symbols(y, plant_symbols.data());
+    for (std::size_t k = 0; k < plant_symbols.size(); ++k) {
+      *slots[static_cast<std::size_t>(kAxisSymbols * n) + k] = plant_symbols[k];
+    }
+  }
+};
+
+Simulation::Simulation(std::shared_ptr<const scenario::Scenario> scenario)
+    : scenario_(std::move(scenario)), fresh_(std::make_unique<RunState>(*scenario_)) {
+  for (int i = 1; i <= fresh_->plant->axes(); ++i) {
+    for (const char* base : {"x", "v", "a", "xm", "vm", "F", "Fm"}) {
+      columns_.push_back(base + std::to_string(i));
+    }
+  }
+  for (const auto& extra : fresh_->extra_columns) columns_.push_back(extra);
+}
+
+Simulation::Simulation(const scenario::Scenario& scenario)
+    : Simulation(std::make_shared<const scenario::Scenario>(scenario)) {}
+
+Simulation::~Simulation() = default;
+
+namespace {
+
+struct Loop {
+  const scenario::Scenario& scenario;
+  Simulation::RunState& state;
+  ControlledPlant& plant;
+  StageMachine& machine;
+  Integrator& solver;
+  TraceSink* sink;
+  int every;
+  RunSummary& summary;
+
+  int n = plant.axes();
+  Sensors sensors{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n)};
+  std::vector<AxisCommandValues> commands = std::vector<AxisCommandValues>(n);
+  std::vector<double> a = std::vector<double>(n, 0.0);
+  std::vector<double> row{};
+  std::size_t plant_extras = plant.extra_columns().size();
+  std::vector<double> breakpoints{};
+  std::size_t next_break = 0;
+
+  bool diverged(double t, const double* y) {
+    const double bound = plant.divergence_bound();
+    for (int i = 0; i < plant.state_size(); ++i) {
+      if (!std::isfinite(y[i]) || std::abs(y[i]) > bound) {
+        summary.outcome = {Outcome::Status::Diverged,
+                           "state " + std::to_string(i) + " = " + std::to_string(y[i]) +
+                               " left the plant's range (|y| <= " + std::to_string(bound) +
+                               "); state " + describe_state(y, plant.state_size()),
+                           t, machine.stage_name()};
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // A joint-space controller holds its torque; its reference, mapped into task space by the
+  // plant, fills the x/v/a command columns and the guards' xm, vm.
+  void control_joints(double t, const double* y) {
+    Eigen::Vector2d q, qd;
+    state.joint_plant->joint_state(y, q.data(), qd.data());
+    const Eigen::Vector2d F(sensors.F[0], sensors.F[1]);
+    const Eigen::Vector2d tau = state.joint->torque(t, q, qd, F);
+    state.joint_plant->hold_joint_torque(tau.data());
+    const JointReference& r = state.joint->reference();
+    double x[2], v[2], acc[2];
+    state.joint_plant->task_motion(r.qr.data(), r.qrd.data(), r.qrdd.data(), x, v, acc);
+    for (int i = 0; i < 2; ++i) {
+      commands[i] = {x[i], v[i], acc[i], std::numeric_limits<double>::quiet_NaN()};
+      a[i] = acc[i];
+    }
+  }
+
+  void control(double t, const double* y) {
+    if (state.joint) {
+      control_joints(t, y);
+      return;
+    }
+    machine.commands(t, commands.data());
+    for (int i = 0; i < n; ++i) {
+      const AxisInputs in{sensors.x[i],   sensors.v[i],   sensors.F[i],  commands[i].xm,
+                          commands[i].vm, commands[i].am, commands[i].Fm};
+      a[i] = machine.law(i).acceleration(in);
+    }
+    plant.actuate(t, y, a.data(), sensors);
+  }
+
+  void write_row(double t, const double* y) {
+    if (!sink) return;
+    double* out = row.data();
+    for (int i = 0; i < n; ++i) {
+      *out++ = sensors.x[i];
+      *out++ = sensors.v[i];
+      *out++ = a[i];
+      *out++ = commands[i].xm;
+      *out++ = commands[i].vm;
+      *out++ = sensors.F[i];
+      *out++ = commands[i].Fm;
+    }
+    plant.extra_values(t, y, out);
+    if (state.joint) state.joint->values(out + plant_extras);
+    sink->row(t, machine.stage_name(), row.data());
+  }
+
+  // Integrates over one sample interval under the held actuation, stopping at source
+  // breakpoints and at contact events (each a restart: no scheme crosses one).
+  void integrate(double t_next) {
+    while (true) {
+      while (next_break < breakpoints.size() && breakpoints[next_break] <= solver.time()) {
+        ++next_break;
+      }
+      const double stop =
+          next_break < breakpoints.size() ? std::min(t_next, breakpoints[next_break]) : t_next;
+      const Integrator::Reached r = solver.advance(stop);
+      if (r.at_root) {
+        if (plant.on_roots(r.t, solver.state(), solver.root_directions())) {
+          summary.mode_events.push_back({r.t, plant.mode_name()});
+        }
+        solver.restart(r.t, solver.state());
+        continue;
+      }
+      if (stop >= t_next) return;
+      solver.restart(stop, solver.state());
+    }
+  }
+
+  // One controller sample at t = k T: measure, step the stage machine, control, write.
+  // Returns false when the run ends here (summary.outcome says why).
+  bool sample(long k, double t, long last) {
+    const double* y = solver.state();
+    if (diverged(t, y)) return false;
+    plant.measure(t, y, sensors);
+    state.publish(t, sensors, commands.data(), y);
+    StageMachine::Event event = StageMachine::Event::Stay;
+    if (k == 0) {
+      machine.enter(0, 0.0, sensors.x.data());
+      summary.stages.push_back({machine.stage_name(), 0.0});
+    } else {
+      event = machine.update(t, sensors.x.data());
+      if (event == StageMachine::Event::Switched) {
+        summary.stages.push_back({machine.stage_name(), t});
+      }
+    }
+    control(t, y);
+    const bool stop = event == StageMachine::Event::Ended ||
+                      event == StageMachine::Event::TimedOut || k == last;
+    if (k % every == 0 || stop) write_row(t, y);
+    if (!stop) return true;
+    summary.outcome = ending(event, t);
+    return false;
+  }
+
+  Outcome ending(StageMachine::Event event, double t) const {
+    if (event == StageMachine::Event::Ended) {
+      return {Outcome::Status::Completed, "a transition to \"end\" fired", t,
+              machine.stage_name()};
+    }
+    if (event == StageMachine::Event::TimedOut) {
+      return {Outcome::Status::StageTimedOut,
+              "stage '" + machine.stage_name() + "' ran past its timeout of " +
+                  std::to_string(*machine.timeout()) + " s",
+              t, machine.stage_name()};
+    }
+    if (machine.has_transitions()) {
+      return {Outcome::Status::GuardNeverFired,
+              "the end time came while stage '" + machine.stage_name() +
+                  "' still waited on its transitions",
+              t, machine.stage_name()};
+    }
+    return {Outcome::Status::Completed, "reached the end time", t, machine.stage_name()};
+  }
+
+  void finish(long k, double T) {
+    summary.samples = k + 1;
+    summary.simulated_time = static_cast<double>(k) * T;
+    summary.solver = solver.stats();
+    if (state.joint) {
+      summary.controller = scenario.controller.kind == scenario::ControllerSpec::Kind::Vsmfc
+                               ? "vsmfc"
+                               : "computed_torque";
+      summary.joints = state.joint->summary(summary.simulated_time);
+    }
+    for (int i = 0; i < n && !state.joint; ++i) {
+      AxisFinal f;
+      f.mode = machine.mode(i) == ControlMode::Position ? "position" : "force";
+      f.x = sensors.x[i];
+      f.v = sensors.v[i];
+      f.F = sensors.F[i];
+      f.xm = commands[i].xm;
+      f.vm = commands[i].vm;
+      f.Fm = commands[i].Fm;
+      f.velocity_error = f.v - f.vm;
+      f.position_error = f.x - f.xm;
+      f.force_error = f.F - f.Fm;
+      summary.axes.push_back(f);
+    }
+    summary.plant_values = plant.final_values(solver.state());
+    summary.warnings = plant.warnings();
+    if (state.joint) {
+      for (auto& w : state.joint->warnings()) summary.warnings.push_back(std::move(w));
+    }
+  }
+};
+
+Outcome failure(Outcome::Status status, const std::string& what, const Integrator* solver,
+                int state_size, const std::string& stage) {
+  if (!solver) return {status, what, 0.0, stage};
+  return {status,
+          what + " at t = " + std::to_string(solver->time()) + " s; state " +
+              describe_state(solver->state(), state_size),
+          solver->time(), stage};
+}
+
+}  // namespace
+
+RunSummary Simulation::run(TraceSink* sink, int every) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const scenario::Scenario& s = *scenario_;
+  std::unique_ptr<RunState> state = fresh_ ? std::move(fresh_) : std::make_unique<RunState>(s);
+  ControlledPlant& plant = *state->plant;
+  RunSummary summary;
+
+  std::vector<double> y0(static_cast<std::size_t>(plant.state_size()));
+  plant.initial_state(y0.data());
+  std::unique_ptr<Integrator> solver;
+  try {
+    solver = make_integrator(plant, s.solver, 0.0, y0.data());
+  } catch (const SolverError& e) {
+    summary.outcome = failure(Outcome::Status::SolverFailed, e.what(), nullptr, 0,
+                              state->machine->stage_name());
+    summary.wall_time =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    return summary;
+  }
+  Loop loop{s, *state, plant, *state->machine, *solver, sink, std::max(every, 1), summary};
+  loop.row.resize(columns_.size());
+  loop.breakpoints = plant.breakpoints();
+  std::sort(loop.breakpoints.begin(), loop.breakpoints.end());
+
+  const double T = 1.0 / s.controller.sample_rate;
+  const long last = static_cast<long>(std::floor(s.duration / T + 1e-9));
+  long k = 0;
+  try {
+    for (;; ++k) {
+      const double t = static_cast<double>(k) * T;
+      if (k % kInterruptPoll == 0 && interrupt_requested()) {
+        summary.outcome = {Outcome::Status::Interrupted, "stopped on request (signal)", t,
+                           state->machine->stage_name()};
+        break;
+      }
+      if (!loop.sample(k, t, last)) break;
+      if (k > 0) solver->sample(t);
+      loop.integrate(static_cast<double>(k + 1) * T);
+    }
+  } catch (const SolverError& e) {
+    summary.outcome = failure(Outcome::Status::SolverFailed, e.what(), solver.get(),
+                              plant.state_size(), state->machine->stage_name());
+  } catch (const PlantFailure& e) {
+    summary.outcome = failure(Outcome::Status::PlantFailed, e.what(), solver.get(),
+                              plant.state_size(), state->machine->stage_name());
+  }
+  loop.finish(k, T);
+  summary.wall_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return summary;
+}
+
+}  // namespace hic::sim

@@ -1,0 +1,10 @@
+# The continuous plants as the integrator and the controller see them: the one-DOF ports and
+# the revolute-prismatic arm with its tool, contact modes and joint stops.
+target_link_libraries(hic_plants PUBLIC hic_design hic_model hic_expr hic_scenario)
+target_sources(hic_plants PRIVATE
+  arm_plant.cpp
+  joint_stops.cpp
+  plant_factory.cpp
+  port_plant.cpp
+  signal_breakpoints.cpp
+)

@@ -1,0 +1,14 @@
+#include "plants/plant_factory.h"
+
+#include "plants/arm_plant.h"
+#include "plants/port_plant.h"
+
+namespace hic::sim {
+
+std::unique_ptr<ControlledPlant> make_plant(const scenario::Scenario& scenario,
+                                            expr::SymbolTable& symbols) {
+  if (scenario.is_port()) return std::make_unique<PortPlant>(scenario, symbols);
+  return std::make_unique<ArmPlant>(scenario);
+}
+
+}  // namespace hic::sim
