@@ -6,6 +6,8 @@
 #include <thread>
 
 #include "../expr/alloc_counter.h"
+#include "../sim/arm_test_scenarios.h"
+#include "plants/arm_plant.h"
 #include "../sim/sim_test_support.h"
 
 namespace hic::sim::test {
@@ -102,6 +104,25 @@ TEST(SimulationRuns, IntegratorThatGivesUpIsSolverFailedOutcome) {
       << summary.outcome.message;
   EXPECT_LT(summary.outcome.time, 1e-3);
   EXPECT_EQ(sink.rows, 1);  // the first sample was written, then the interval failed
+}
+
+// At q2 = 0 (the wrist on the axis of joint 1) J is singular and the inner loop of eq. (3)
+// cannot be computed: the plant reports PlantFailure, which the loop turns into the outcome
+// "plant failed" (a run's sampled q2 never lands within 1e-9 m of 0, so the plant is
+// driven directly).
+TEST(SimulationRuns, SingularConfigurationIsPlantFailure) {
+  const scenario::Scenario s = io::parse_scenario(
+      arm_scenario(0.0, false, {{"x", 0.5}}, {0.5, 0.0}, {0.0, 0.0}, 0.1), "arm.json", {});
+  ArmPlant plant(s);
+  std::vector<double> y(static_cast<std::size_t>(plant.state_size()), 0.0);
+  Sensors measured{{0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}};
+  const double a[2] = {1.0, 0.0};
+  try {
+    plant.actuate(0.0, y.data(), a, measured);
+    ADD_FAILURE() << "no PlantFailure at q2 = 0";
+  } catch (const PlantFailure& e) {
+    EXPECT_NE(std::string(e.what()).find("singular"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
