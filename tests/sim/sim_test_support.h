@@ -58,7 +58,7 @@ class MemorySink final : public TraceSink {
   std::vector<double> values_;
 };
 
-// A scenario and its run. The Simulation keeps a reference to the Scenario, so both live here.
+// A scenario and its run.
 struct SimRun {
   scenario::Scenario scenario;
   std::unique_ptr<MemorySink> trace;
