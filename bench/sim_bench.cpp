@@ -1,18 +1,23 @@
 // Simulation speed (docs/performance.md): simulated seconds per wall second ("realtime_x")
 // and wall time per controller sample ("per_sample"), for the one-DOF Fig. 5 and Fig. 6
-// scenarios and the peg-in-the-hole task, with no trace and with the trace written to a
+// scenarios and the peg-in-the-hole task, per integration method (solver.method replaced;
+// "scenario" is the file's own choice), with no trace and with the trace written to a
 // temporary CSV file through io::TraceWriter (as `hic-sim run -o FILE` does).
+//   build/bench/hic_bench --benchmark_filter='fig5/auto'
 #include <benchmark/benchmark.h>
 
 #include <unistd.h>
 #include <cstdio>
 #include <string>
+#include <vector>
 
+#include "engine/simulation.h"
 #include "io/scenario_loader.h"
 #include "io/trace_writer.h"
-#include "engine/simulation.h"
 
 namespace {
+
+using Method = hic::scenario::SolverSpec::Method;
 
 class WriterSink final : public hic::sim::TraceSink {
  public:
@@ -25,9 +30,14 @@ class WriterSink final : public hic::sim::TraceSink {
   hic::io::TraceWriter& writer_;
 };
 
-void simulate(benchmark::State& state, const char* file, bool trace) {
-  const hic::scenario::Scenario s =
-      hic::io::load_scenario(std::string(HIC_SOURCE_DIR) + "/" + file);
+void simulate(benchmark::State& state, const std::string& file, const std::string& method,
+              bool trace) {
+  hic::scenario::Scenario s = hic::io::load_scenario(std::string(HIC_SOURCE_DIR) + "/" + file);
+  if (method != "scenario") {
+    for (int m = 0; m < static_cast<int>(std::size(hic::scenario::kSolverMethodNames)); ++m) {
+      if (method == hic::scenario::kSolverMethodNames[m]) s.solver.method = static_cast<Method>(m);
+    }
+  }
   const std::string path = "/tmp/hic_bench_" + std::to_string(getpid()) + ".csv";
   double simulated = 0.0, samples = 0.0;
   for (auto _ : state) {
@@ -51,21 +61,35 @@ void simulate(benchmark::State& state, const char* file, bool trace) {
       benchmark::Counter(samples, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-void BM_fig5(benchmark::State& state) {
-  simulate(state, "scenarios/fig5_resistive_position.json", state.range(0) != 0);
-}
-void BM_fig6(benchmark::State& state) {
-  simulate(state, "scenarios/fig6_capacitive_notch.json", state.range(0) != 0);
-}
-void BM_peg_in_hole(benchmark::State& state) {
-  simulate(state, "scenarios/peg_in_hole.json", state.range(0) != 0);
-}
-
-// Arg 0: no trace; 1: trace written.
-BENCHMARK(BM_fig5)->ArgName("trace")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_fig6)->ArgName("trace")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_peg_in_hole)->ArgName("trace")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  struct Case {
+    const char* name;
+    const char* file;
+    std::vector<std::string> methods;
+  };
+  const std::vector<Case> cases = {
+      {"fig5", "scenarios/fig5_resistive_position.json",
+       {"scenario", "auto", "exact_zoh", "erk", "erk_arkode", "adams", "adams_continued", "bdf"}},
+      {"fig6", "scenarios/fig6_capacitive_notch.json",
+       {"scenario", "auto", "exact_zoh", "erk", "erk_arkode", "adams", "adams_continued", "bdf"}},
+      {"peg_in_hole", "scenarios/peg_in_hole.json",
+       {"scenario", "auto", "erk", "erk_arkode", "adams", "adams_continued", "bdf"}},
+  };
+  for (const Case& c : cases) {
+    for (const std::string& method : c.methods) {
+      for (const bool trace : {false, true}) {
+        const std::string name = std::string(c.name) + "/" + method + (trace ? "/trace" : "");
+        benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& st) {
+          simulate(st, c.file, method, trace);
+        })->Unit(benchmark::kMillisecond);
+      }
+    }
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -66,6 +66,7 @@ CvodeIntegrator::CvodeIntegrator(Plant& plant, const scenario::SolverSpec& spec,
   std::copy(y0, y0 + n, N_VGetArrayPointer(h_->y));
 
   bdf_ = spec.method == scenario::SolverSpec::Method::Bdf;
+  continued_ = spec.method == scenario::SolverSpec::Method::AdamsContinued;
   const bool bdf = bdf_;
   h_->cvode = CVodeCreate(bdf ? CV_BDF : CV_ADAMS, h_->context);
   if (!h_->cvode) throw SolverError("CVodeCreate failed");
@@ -89,6 +90,10 @@ CvodeIntegrator::CvodeIntegrator(Plant& plant, const scenario::SolverSpec& spec,
 }
 
 CvodeIntegrator::~CvodeIntegrator() = default;
+
+void CvodeIntegrator::sample(double t) {
+  if (!continued_) restart(t, state());
+}
 
 void CvodeIntegrator::set_roots() {
   root_count_ = plant_.root_count();

@@ -21,7 +21,13 @@ class CvodeIntegrator final : public Integrator {
   CvodeIntegrator(const CvodeIntegrator&) = delete;
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
 
-  const char* method() const override { return bdf_ ? "bdf" : "adams"; }
+  const char* method() const override {
+    return bdf_ ? "bdf" : continued_ ? "adams_continued" : "adams";
+  }
+  // adams_continued: CVODE keeps its history across samples (the stop time alone ends each
+  // interval), although the held actuation jumps there: a measured alternative whose error
+  // docs/performance.md reports. Restarts at contact events and breakpoints as ever.
+  void sample(double t) override;
   // Restart at a discontinuity (new held actuation, contact mode switch): CVODE must never
   // integrate across one. The first step is guessed from the last one.
   void restart(double t, const double* y) override;
@@ -44,6 +50,7 @@ class CvodeIntegrator final : public Integrator {
   double t_ = 0.0;
   double max_step_ = 0.0;
   bool bdf_ = false;
+  bool continued_ = false;
   int root_count_ = 0;
   SolverStats totals_;
 };

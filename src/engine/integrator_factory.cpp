@@ -1,13 +1,21 @@
 #include "engine/integrator_factory.h"
 
+#include "engine/arkode_integrator.h"
 #include "engine/cvode_integrator.h"
+#include "engine/dopri5_integrator.h"
+#include "engine/exact_zoh_integrator.h"
 
 namespace hic::sim {
 
 using Method = scenario::SolverSpec::Method;
 
-Method resolve_method(const scenario::SolverSpec& spec, const ControlledPlant&) {
-  return spec.method == Method::Auto ? Method::Adams : spec.method;
+// auto: the exact sampled-data solution where the plant is linear between samples and has no
+// events (port plants); the hand-written Dormand-Prince 5(4) otherwise, the fastest scheme
+// that keeps forces within 1e-3 N of a converged run on the arm (docs/performance.md).
+Method resolve_method(const scenario::SolverSpec& spec, const ControlledPlant& plant) {
+  if (spec.method != Method::Auto) return spec.method;
+  if (plant.linear_dynamics() && plant.root_count() == 0) return Method::ExactZoh;
+  return Method::Erk;
 }
 
 std::unique_ptr<Integrator> make_integrator(ControlledPlant& plant,
@@ -16,14 +24,20 @@ std::unique_ptr<Integrator> make_integrator(ControlledPlant& plant,
   scenario::SolverSpec resolved = spec;
   resolved.method = resolve_method(spec, plant);
   switch (resolved.method) {
+    case Method::ExactZoh:
+      return std::make_unique<ExactZohIntegrator>(plant, t0, y0);
+    case Method::Erk:
+      return std::make_unique<Dopri5Integrator>(plant, resolved, t0, y0);
+    case Method::ErkArkode:
+      return std::make_unique<ArkodeIntegrator>(plant, resolved, t0, y0);
     case Method::Adams:
     case Method::Bdf:
+    case Method::AdamsContinued:
       return std::make_unique<CvodeIntegrator>(plant, resolved, t0, y0);
-    default:
-      throw SolverError(std::string("the integration method '") +
-                        scenario::kSolverMethodNames[static_cast<int>(resolved.method)] +
-                        "' is not available in this build");
+    case Method::Auto:
+      break;
   }
+  throw SolverError("no integration method resolved");
 }
 
 }  // namespace hic::sim

@@ -88,7 +88,8 @@ nlohmann::json run_report_json(const sim::RunSummary& s, const RunContext& c) {
   j["plant"] = nlohmann::json::object();
   for (const auto& [name, value] : s.plant_values) j["plant"][name] = number(value);
   j["warnings"] = s.warnings;
-  j["solver"] = {{"steps", s.solver.steps},
+  j["solver"] = {{"method", s.solver.method},
+                 {"steps", s.solver.steps},
                  {"rhs_evaluations", s.solver.rhs_evaluations},
                  {"restarts", s.solver.restarts},
                  {"root_returns", s.solver.root_returns},
@@ -127,7 +128,7 @@ void print_run_report(std::ostream& out, const sim::RunSummary& s, const RunCont
   for (const auto& [name, value] : s.plant_values)
     out << "plant     " << name << " = " << fixed(value) << '\n';
   for (const auto& w : s.warnings) out << "warning   " << w << '\n';
-  out << "solver    " << s.solver.steps << " steps, " << s.solver.rhs_evaluations
+  out << "solver    " << s.solver.method << ": " << s.solver.steps << " steps, " << s.solver.rhs_evaluations
       << " RHS evaluations, " << s.solver.restarts << " restarts, " << s.solver.root_returns
       << " root returns, " << s.solver.error_test_failures << " error-test failures\n";
   out << "speed     " << fixed(s.simulated_time) << " s simulated in "

@@ -54,6 +54,7 @@ TraceWriter::TraceWriter(std::string path, std::vector<std::string> columns)
       columns_(std::move(columns)),
       buffer_(std::make_unique<char[]>(kBufferSize)) {
   check_columns(columns_);
+  last_stage_.reserve(256);
   if (path_ == kStdout) {
     fd_ = STDOUT_FILENO;
   } else {
@@ -83,15 +84,19 @@ TraceWriter::~TraceWriter() {
 
 void TraceWriter::row(double t, std::string_view stage, const double* values) {
   if (state_ != State::Open) throw std::logic_error("TraceWriter::row after finish");
-  check_stage(stage);
+  // A stage name is checked once, when it differs from the last row's.
+  if (stage != last_stage_) {
+    check_stage(stage);
+    last_stage_.assign(stage);
+  }
   put_number(t);
-  put(",");
+  put_char(',');
   put(stage);
   for (std::size_t i = 0; i < columns_.size(); ++i) {
-    put(",");
+    put_char(',');
     put_number(values[i]);
   }
-  put("\n");
+  put_char('\n');
   ++rows_;
 }
 
@@ -112,6 +117,11 @@ void TraceWriter::put(std::string_view text) {
   }
   std::memcpy(buffer_.get() + used_, text.data(), text.size());
   used_ += text.size();
+}
+
+void TraceWriter::put_char(char c) {
+  if (used_ == kBufferSize) flush();
+  buffer_[used_++] = c;
 }
 
 void TraceWriter::put_number(double value) {

@@ -63,6 +63,7 @@ class TraceWriter {
 
   void put(std::string_view text);
   void put_number(double value);
+  void put_char(char c);
   void check_stage(std::string_view stage);
   void flush();
   void close_file();
@@ -78,6 +79,7 @@ class TraceWriter {
   std::unique_ptr<char[]> buffer_;
   std::size_t used_ = 0;
   std::size_t rows_ = 0;
+  std::string last_stage_;  // the last row's, checked (256 bytes reserved)
 };
 
 }  // namespace hic::io

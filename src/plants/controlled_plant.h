@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "plants/joint_actuated.h"
+#include "plants/linear_dynamics.h"
 #include "plants/plant.h"
 
 namespace hic::sim {
@@ -35,6 +36,8 @@ class ControlledPlant : public Plant {
   virtual void extra_symbols(const double* /*y*/, double* /*out*/) const {}
   // The plant's joint-space interface for joint-space controllers; null when it has none.
   virtual JointActuated* joint_actuated() { return nullptr; }
+  // The plant's linear form when it is LTI between samples (exact ZOH stepping); else null.
+  virtual const LinearDynamics* linear_dynamics() const { return nullptr; }
   // Times at which a source is discontinuous: the integrator must stop there.
   virtual std::vector<double> breakpoints() const { return {}; }
   // A short description of the current contact mode ("" for plants without one).

@@ -16,7 +16,7 @@
 
 namespace hic::sim {
 
-class PortPlant final : public ControlledPlant {
+class PortPlant final : public ControlledPlant, public LinearDynamics {
  public:
   // Throws InputError (with the environment's JSON pointer) for an environment that is more
   // improper than one inertial term, or a negative mass.
@@ -29,6 +29,14 @@ class PortPlant final : public ControlledPlant {
   void measure(double t, const double* y, Sensors& out) const override;
   void actuate(double t, const double* y, const double* a, const Sensors& measured) override;
   std::vector<double> breakpoints() const override { return breakpoints_; }
+  const LinearDynamics* linear_dynamics() const override { return this; }
+
+  // The linear form (plants/linear_dynamics.h): per axis the states x, z_v = v - c v_e with
+  // c = Me/(m_r + Me), and Zr's states; inputs u per axis; sources v_e then F_e per axis,
+  // those the environment has.
+  const LinearForm& linear_form() const override { return linear_; }
+  void held_input(double* u) const override;
+  void source_samples(double t, expr::SignalSample* out) const override;
 
  private:
   struct Axis {
@@ -46,7 +54,20 @@ class PortPlant final : public ControlledPlant {
   void axis_dynamics(const Axis& axis, double t, const double* y, double& xdd, double& F,
                      double& w) const;
 
+  // A source evaluated at t, remembered: the sensors and the integrator ask for the same
+  // instants (a 16-component noise source costs 16 sine/cosine pairs).
+  expr::SignalSample sample_of(const expr::SignalFunction& f, double t) const;
+  void build_linear_form();
+
   std::vector<Axis> axes_;
+  LinearForm linear_;
+  std::vector<const expr::SignalFunction*> sources_;  // in the order of linear_form()'s s
+  struct Remembered {
+    const expr::SignalFunction* f = nullptr;
+    double t = 0.0;
+    expr::SignalSample s;
+  };
+  mutable std::vector<Remembered> remembered_;
   int state_size_ = 0;
   std::vector<double> breakpoints_;
 };

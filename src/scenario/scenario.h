@@ -259,7 +259,8 @@ struct ControllerSpec {
 struct SolverSpec {
   // How the plant is advanced between samples (docs/simulation.md, "Integration methods").
   // Auto picks the fastest scheme that meets the accuracy contract for the plant's class.
-  enum class Method { Auto, ExactZoh, Erk, Adams, Bdf };
+  // ErkArkode and AdamsContinued are measured alternatives (docs/performance.md).
+  enum class Method { Auto, ExactZoh, Erk, Adams, Bdf, ErkArkode, AdamsContinued };
   Method method = Method::Auto;
   // Defaults keep forces within 1e-3 N of a converged run (rtol 1e-10) on the peg-in-the-hole
   // task (docs/performance.md). The loader and the schema take their defaults from here.
@@ -269,7 +270,8 @@ struct SolverSpec {
 };
 
 // The scenario file's names of the methods, in the order of SolverSpec::Method.
-inline constexpr const char* kSolverMethodNames[] = {"auto", "exact_zoh", "erk", "adams", "bdf"};
+inline constexpr const char* kSolverMethodNames[] = {
+    "auto", "exact_zoh", "erk", "adams", "bdf", "erk_arkode", "adams_continued"};
 
 struct OutputSpec {
   int every = 1;  // one trace row per `every` controller samples

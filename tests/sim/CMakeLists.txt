@@ -13,3 +13,13 @@ hic_add_gtest(NAME test_sim
     test_peg_in_hole.cpp
     test_port_closed_forms.cpp
   LIBS hic_engine hic_io)
+
+# The integration methods (docs/simulation.md, "Integration methods"): each on its own against
+# closed forms, and every scheme against CVODE at tight tolerances on the shipped scenarios.
+hic_add_gtest(NAME test_integrators
+  SOURCES
+    test_integrators_smd.cpp
+    test_exact_zoh.cpp
+    test_erk_events.cpp
+    test_scheme_agreement.cpp
+  LIBS hic_engine hic_io)
