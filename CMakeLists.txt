@@ -12,6 +12,8 @@ endif()
 option(HIC_SIM_BUILD_TESTS "Build the GoogleTest suites and CLI tests" ON)
 option(HIC_SIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(HIC_SIM_WERROR "Treat warnings in hic-sim's own code as errors" OFF)
+option(HIC_SIM_FUZZ "Build the libFuzzer harnesses tests/fuzz/fuzz_* (clang only; scripts/fuzz.sh)"
+       OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6.0 REQUIRED)
@@ -29,12 +31,25 @@ target_compile_options(hic_warnings INTERFACE -Wall -Wextra -Wpedantic
 target_compile_options(hic_warnings INTERFACE
   $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 
+# The fuzz build instruments every target for libFuzzer's coverage and runs ASan + UBSan
+# (a UBSan report aborts, so the fuzzer sees it); only the harnesses link libFuzzer itself.
+if(HIC_SIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HIC_SIM_FUZZ needs clang++ (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(src)
 
 if(HIC_SIM_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+elseif(HIC_SIM_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(HIC_SIM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

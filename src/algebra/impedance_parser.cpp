@@ -1,5 +1,6 @@
 #include "algebra/impedance_parser.h"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -125,6 +126,20 @@ std::vector<Token> tokenize(std::string_view text) {
   return tokens;
 }
 
+int degree_of(const Rational& z) {
+  return std::max(z.num().degree(), z.den().degree());
+}
+
+// The degree cap (kMaxImpedanceDegree), checked after every operation at its operator.
+const Rational& capped(const Rational& z, int column) {
+  if (degree_of(z) > kMaxImpedanceDegree) {
+    fail("the result has degree " + std::to_string(degree_of(z)) + "; at most " +
+             std::to_string(kMaxImpedanceDegree) + " is allowed",
+         column);
+  }
+  return z;
+}
+
 bool starts_operand(TokenKind kind) {
   return kind == TokenKind::Number || kind == TokenKind::Identifier || kind == TokenKind::LParen;
 }
@@ -132,7 +147,7 @@ bool starts_operand(TokenKind kind) {
 // Recursive descent, one function per precedence level:
 //   expression := term (('+' | '-') term)*
 //   term       := unary (('*' | '/') unary)*
-//   unary      := ('+' | '-') unary | power
+//   unary      := ('+' | '-') unary | power      (read as a loop: any number of signs)
 //   power      := primary ['^' exponent]
 //   exponent   := ['+' | '-'] integer | '(' ['+' | '-'] integer ')'
 //   primary    := number | name | '(' expression ')'
@@ -162,6 +177,7 @@ class Parser {
       const Token& op = advance();
       const Rational rhs = term();
       result = op.kind == TokenKind::Plus ? result + rhs : result - rhs;
+      capped(result, op.column);
     }
     return result;
   }
@@ -177,20 +193,18 @@ class Parser {
         if (rhs.is_zero()) fail("division by an identically zero expression", op.column);
         result /= rhs;
       }
+      capped(result, op.column);
     }
     return result;
   }
 
+  // A loop, not recursion: a million leading signs cost no stack.
   Rational unary() {
-    if (at(TokenKind::Plus)) {
-      advance();
-      return unary();
+    bool negative = false;
+    while (at(TokenKind::Plus) || at(TokenKind::Minus)) {
+      negative = negative != (advance().kind == TokenKind::Minus);
     }
-    if (at(TokenKind::Minus)) {
-      advance();
-      return -unary();
-    }
-    return power();
+    return negative ? -power() : power();
   }
 
   Rational power() {
@@ -200,6 +214,12 @@ class Parser {
       const int n = exponent();
       if (n < 0 && base.is_zero()) {
         fail("negative power of an identically zero expression", caret.column);
+      }
+      // Checked before the power is formed: (s^32 + 1)^32 never allocates degree 1024.
+      if (static_cast<long>(degree_of(base)) * std::abs(n) > kMaxImpedanceDegree) {
+        fail("the power has degree " + std::to_string(degree_of(base) * std::abs(n)) +
+                 "; at most " + std::to_string(kMaxImpedanceDegree) + " is allowed",
+             caret.column);
       }
       base = base.pow(n);
       if (at(TokenKind::Caret)) {
@@ -226,9 +246,15 @@ class Parser {
         return name(token);
       case TokenKind::LParen: {
         const Token& open = advance();
+        if (++depth_ > kMaxImpedanceNesting) {
+          fail("parentheses nested more than " + std::to_string(kMaxImpedanceNesting) +
+                   " deep",
+               open.column);
+        }
         Rational inner = expression();
         if (!at(TokenKind::RParen)) unclosed(open);
         advance();
+        --depth_;
         return inner;
       }
       default:
@@ -305,11 +331,17 @@ class Parser {
 
   std::vector<Token> tokens_;
   std::size_t pos_ = 0;
+  int depth_ = 0;  // '(' levels open, for kMaxImpedanceNesting
   const std::map<std::string, double, std::less<>>& parameters_;
 };
 
 Polynomial checked_polynomial(const std::vector<double>& descending, const std::string& which) {
   if (descending.empty()) throw InputError(which + " coefficient list is empty");
+  if (descending.size() > static_cast<std::size_t>(kMaxImpedanceDegree) + 1) {
+    throw InputError(which + " has " + std::to_string(descending.size()) +
+                     " coefficients (degree " + std::to_string(descending.size() - 1) +
+                     "); at most " + std::to_string(kMaxImpedanceDegree + 1) + " are allowed");
+  }
   for (std::size_t i = 0; i < descending.size(); ++i) {
     if (!std::isfinite(descending[i])) {
       throw InputError(which + " coefficient [" + std::to_string(i) + "] (of s^" +
@@ -325,6 +357,23 @@ Polynomial checked_polynomial(const std::vector<double>& descending, const std::
 Rational parse_impedance(std::string_view text,
                          const std::map<std::string, double, std::less<>>& parameters) {
   return Parser(text, parameters).parse();
+}
+
+std::vector<std::string> impedance_names(std::string_view text) {
+  std::vector<std::string> names;
+  std::vector<Token> tokens;
+  try {
+    tokens = tokenize(text);
+  } catch (const InputError&) {
+    return names;
+  }
+  for (const Token& token : tokens) {
+    if (token.kind != TokenKind::Identifier || token.text == "s" || token.text == "pi") continue;
+    if (std::find(names.begin(), names.end(), token.text) == names.end()) {
+      names.emplace_back(token.text);
+    }
+  }
+  return names;
 }
 
 Rational from_coefficients(const std::vector<double>& num_desc,

@@ -14,6 +14,20 @@ namespace hic {
 // Largest |n| accepted in x^n: beyond it coefficients of physical impedances overflow.
 inline constexpr int kMaxImpedanceExponent = 32;
 
+// Largest degree of the numerator or denominator of any intermediate or final result: every
+// reduction finds all roots with a dense companion-matrix eigenproblem (O(n^3) time, O(n^2)
+// memory), and no physical impedance of the HIC paper comes near it. "(s^32 + 1)^32" (degree
+// 1024) is refused at its '^'. Coefficient lists obey the same cap.
+inline constexpr int kMaxImpedanceDegree = 64;
+
+// Deepest nesting of parentheses: the parser is recursive descent, one stack frame chain per
+// '(' level; a limit keeps "((((...s...))))" with 10^5 levels an input error, not a crash.
+inline constexpr int kMaxImpedanceNesting = 100;
+
+// The names an expression uses besides s and pi, in order of first use (for the loader's
+// dependency order); empty when the text does not tokenize (parse_impedance then reports it).
+std::vector<std::string> impedance_names(std::string_view text);
+
 // Parses an expression in s over named parameters into one Rational: the arithmetic is exact
 // polynomial arithmetic on coefficients; common factors are cancelled once, at the end
 // (Rational::reduced()). `s` and `pi` are reserved names and never looked up in `parameters`.

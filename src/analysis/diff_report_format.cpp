@@ -121,6 +121,25 @@ nlohmann::ordered_json column_json(const ColumnDiff& c) {
   return j;
 }
 
+// A trace is bytes, JSON text is UTF-8: nlohmann's dump() throws on a string that is not valid
+// UTF-8 (a stage cell with byte 0xFF). Each invalid byte becomes U+FFFD, using nlohmann's own
+// validator (dump with error_handler_t::replace, read back), so what dump() accepts is exactly
+// what it checks.
+std::string valid_utf8(const std::string& text) {
+  const std::string quoted =
+      nlohmann::json(text).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  return nlohmann::json::parse(quoted).get<std::string>();
+}
+
+// Every string in `j` (keys are ours, ASCII) made valid UTF-8.
+void make_valid_utf8(nlohmann::ordered_json& j) {
+  if (j.is_string()) {
+    j = valid_utf8(j.get<std::string>());
+  } else if (j.is_structured()) {
+    for (auto& item : j) make_valid_utf8(item);
+  }
+}
+
 }  // namespace
 
 std::string format_diff_table(const DiffReport& report) {
@@ -178,6 +197,7 @@ nlohmann::ordered_json diff_report_json(const DiffReport& report) {
   j["ignored_columns"] = report.ignored_columns;
   j["columns"] = nlohmann::ordered_json::array();
   for (const auto& c : report.columns) j["columns"].push_back(column_json(c));
+  make_valid_utf8(j);
   return j;
 }
 

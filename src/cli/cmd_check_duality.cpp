@@ -113,7 +113,12 @@ std::vector<Check> checks_of_options(const CheckDualityOptions& options) {
   // One statement each: the errors come in the order of the options.
   Rational environment = parse_option_impedance("--env", options.environment, parameters);
   Rational manipulator = parse_option_impedance("--manipulator", options.manipulator, parameters);
-  const ControlMode mode = parse_control_mode(options.mode);
+  ControlMode mode{};
+  try {
+    mode = parse_control_mode(options.mode);
+  } catch (const InputError& e) {
+    throw InputError("--mode '" + options.mode + "': " + e.message());
+  }
   return {make_check(std::nullopt, 1, options.environment, std::move(environment),
                      options.manipulator, std::move(manipulator), mode)};
 }

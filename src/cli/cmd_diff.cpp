@@ -1,12 +1,14 @@
 // hic-sim diff EXPECTED.csv ACTUAL.csv: compares two traces inside a tolerance tube
 // (analysis/trace_diff.h, docs/diff.md).
 #include <charconv>
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "analysis/diff_report_format.h"
+#include "analysis/format_shortest.h"
 #include "analysis/trace_diff.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
@@ -37,6 +39,10 @@ double parse_tolerance_number(std::string_view text, const std::string& spec, co
     throw InputError("--tol '" + spec + "': " + what + " '" + std::string(text) +
                      "' is not a number; expected COL=ATOL[,RTOL], e.g. F1=1e-6,1e-4");
   }
+  if (!(std::isfinite(value) && value >= 0.0)) {
+    throw InputError("--tol '" + spec + "': " + what + " '" + std::string(text) +
+                     "' must be a finite number >= 0");
+  }
   return value;
 }
 
@@ -55,7 +61,23 @@ std::pair<std::string, Tolerance> parse_tolerance_spec(const std::string& spec) 
   return {spec.substr(0, eq), tol};
 }
 
+// The options' own rules, checked here so that each error names its option.
+void check_options(const DiffCliOptions& cli) {
+  const auto check_tolerance = [](const char* option, double value) {
+    if (!(std::isfinite(value) && value >= 0.0)) {
+      throw InputError(std::string(option) + " " + format_shortest(value) +
+                       ": must be a finite number >= 0");
+    }
+  };
+  check_tolerance("--atol", cli.atol);
+  check_tolerance("--rtol", cli.rtol);
+  for (const auto& name : cli.ignore) {
+    if (name.empty()) throw InputError("--ignore '': expected a column name, e.g. --ignore xm1");
+  }
+}
+
 DiffOptions library_options(const DiffCliOptions& cli) {
+  check_options(cli);
   DiffOptions options;
   options.defaults = {cli.atol, cli.rtol};
   options.interpolate = cli.interpolate;

@@ -1,7 +1,10 @@
 #include "cli/guarded.h"
 
+#include <muParserError.h>
+
 #include <iostream>
 #include <new>
+#include <nlohmann/json.hpp>
 
 #include "cli/exit_codes.h"
 #include "common/error.h"
@@ -20,6 +23,17 @@ int guarded(const std::function<int()>& body) {
   } catch (const std::bad_alloc&) {
     std::cerr << "hic-sim: out of memory\n";
     return kExitIoError;
+  } catch (const mu::ParserError& e) {
+    // Third-party exceptions become our vocabulary here, as bad input with what position they
+    // know, never "internal error". Every reader translates them first where it knows the file
+    // (io/json_document.cpp, expr/parse_error.cpp); this is the net under those.
+    // mu::ParserError is not a std::exception.
+    std::cerr << "hic-sim: error: expression '" << e.GetExpr() << "': column " << e.GetPos() + 1
+              << ": " << e.GetMsg() << '\n';
+    return kExitBadInput;
+  } catch (const nlohmann::json::parse_error& e) {
+    std::cerr << "hic-sim: error: invalid JSON at byte " << e.byte << ": " << e.what() << '\n';
+    return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "hic-sim: internal error: " << e.what() << '\n';
     return kExitIoError;

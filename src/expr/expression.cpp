@@ -27,7 +27,13 @@ Expression::Expression(std::string_view text, const SymbolTable& symbols)
     : text_(text), parser_(std::make_unique<mu::Parser>()) {
   configure(*parser_);
   const std::vector<std::string> names = symbols.names();
-  for (const auto& name : names) parser_->DefineVar(name, symbols.find(name));
+  try {
+    for (const auto& name : names) parser_->DefineVar(name, symbols.find(name));
+  } catch (const mu::ParserError& error) {
+    // SymbolTable::define keeps names within muparser's rules; this is the net under it.
+    throw InputError("cannot use the name '" + error.GetToken() + "' in an expression: " +
+                     translate_parse_error(error, "", names).message());
+  }
   compile(*parser_, text_, names);
   used_ = used_variables(*parser_, text_, names);
   parser_->Eval();  // GetUsedVar resets muparser to re-parse lazily: parse again now

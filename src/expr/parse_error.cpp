@@ -119,9 +119,10 @@ std::string message_for(const mu::ParserError& error, std::string_view text,
     case mu::ecMISPLACED_COLON:
       return "':' without a '?' before it";
     case mu::ecIDENTIFIER_TOO_LONG:
-      return "a name is longer than 255 characters";
+      return "a name is longer than " + std::to_string(mu::MaxLenIdentifier) + " characters";
     case mu::ecEXPRESSION_TOO_LONG:
-      return "the expression is longer than 10000 characters";
+      return "the expression is longer than " + std::to_string(mu::MaxLenExpression) +
+             " characters";
     case mu::ecINVALID_CHARACTERS_FOUND:
       return "the expression contains a non-printable character";
     default:

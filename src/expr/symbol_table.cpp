@@ -1,11 +1,16 @@
 #include "expr/symbol_table.h"
 
+#include <muParserDef.h>
+
 #include <algorithm>
 
 #include "common/error.h"
 #include "expr/parser_setup.h"
 
 namespace hic::expr {
+
+static_assert(kMaxNameLength == static_cast<std::size_t>(mu::MaxLenIdentifier),
+              "expr::kMaxNameLength must be muparser's identifier limit");
 
 namespace {
 
@@ -31,6 +36,10 @@ bool is_reserved_name(std::string_view name) {
 }
 
 double* SymbolTable::define(const std::string& name, double initial) {
+  if (name.size() > kMaxNameLength) {
+    throw InputError("name '" + name.substr(0, 20) + "...' has " + std::to_string(name.size()) +
+                     " characters; at most " + std::to_string(kMaxNameLength) + " are allowed");
+  }
   if (!is_valid_name(name)) {
     throw InputError("invalid name '" + name +
                      "': a name starts with a letter or '_' and contains only letters, digits "

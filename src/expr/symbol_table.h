@@ -3,6 +3,7 @@
 // signals. Each name owns one double slot whose address never changes, so that compiled
 // expressions bind it once (by pointer) and the simulation writes new values into it between
 // evaluations without re-parsing anything.
+#include <cstddef>
 #include <map>
 #include <memory>
 #include <string>
@@ -10,6 +11,10 @@
 #include <vector>
 
 namespace hic::expr {
+
+// Longest name a variable may have: muparser's identifier limit (MaxLenIdentifier in
+// muParserDef.h, 2.3.3: 100); longer names make DefineVar throw. Checked equal in the .cpp.
+inline constexpr std::size_t kMaxNameLength = 100;
 
 // True for names an expression can use: a letter or '_' followed by letters, digits or '_'.
 bool is_valid_name(std::string_view name);
@@ -21,7 +26,8 @@ bool is_reserved_name(std::string_view name);
 class SymbolTable {
  public:
   // The slot of `name`, created if new, holding `initial` afterwards either way. Redefining a
-  // name returns the same slot. Throws hic::InputError for an invalid or reserved name.
+  // name returns the same slot. Throws hic::InputError for an invalid or reserved name, or one
+  // longer than kMaxNameLength.
   double* define(const std::string& name, double initial = 0.0);
 
   // The slot of `name`, or nullptr.

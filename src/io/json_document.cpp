@@ -38,17 +38,75 @@ std::string short_parse_message(const std::string& what) {
   return at == std::string::npos ? what : what.substr(at);
 }
 
+[[noreturn]] void fail_at(std::string_view text, std::size_t byte, const std::string& message,
+                          const std::string& label) {
+  const LineColumn where = line_column_of(text, byte);
+  throw InputError("invalid JSON at line " + std::to_string(where.line) + ", column " +
+                       std::to_string(where.column) + ": " + message,
+                   Location{label, "", std::nullopt});
+}
+
+// Before parsing: the first '[' or '{' (outside strings) deeper than kMaxJsonDepth. One pass,
+// no recursion; a syntax error it walks over is nlohmann's to report.
+void check_depth(std::string_view text, const std::string& label) {
+  int depth = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') {
+        ++i;
+      } else if (c == '"') {
+        in_string = false;
+      }
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth) {
+        fail_at(text, i + 1,
+                "arrays and objects nested more than " + std::to_string(kMaxJsonDepth) + " deep",
+                label);
+      }
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+}
+
+// nlohmann's DOM builder, except that an error is kept with its position instead of thrown:
+// a number overflow (out_of_range.406, "1e309") then gets a line and column like a syntax
+// error (the exception alone has none).
+class LocatingParser : public nlohmann::detail::json_sax_dom_parser<nlohmann::json> {
+ public:
+  using json_sax_dom_parser::json_sax_dom_parser;
+
+  bool parse_error(std::size_t position, const std::string& token,
+                   const nlohmann::detail::exception& error) {
+    failed = true;
+    if (error.id == 406) {
+      byte = position >= token.size() ? position - token.size() + 1 : position;
+      message = "number " + token + " is outside the range of a double";
+    } else {
+      byte = position;
+      message = short_parse_message(error.what());
+    }
+    return false;
+  }
+
+  bool failed = false;
+  std::size_t byte = 0;
+  std::string message;
+};
+
 }  // namespace
 
 nlohmann::json parse_json_text(std::string_view text, const std::string& label) {
-  try {
-    return nlohmann::json::parse(text.begin(), text.end());
-  } catch (const nlohmann::json::parse_error& e) {
-    const LineColumn where = line_column_of(text, e.byte);
-    throw InputError("invalid JSON at line " + std::to_string(where.line) + ", column " +
-                         std::to_string(where.column) + ": " + short_parse_message(e.what()),
-                     Location{label, "", std::nullopt});
-  }
+  check_depth(text, label);
+  nlohmann::json result;
+  LocatingParser parser(result, false);
+  nlohmann::json::sax_parse(text.begin(), text.end(), &parser);
+  if (parser.failed) fail_at(text, parser.byte, parser.message, label);
+  return result;
 }
 
 nlohmann::json read_json_file(const std::string& path) {

@@ -171,20 +171,20 @@ double JsonObject::number_or(std::string_view key, double fallback, NumberRule r
 }
 
 std::int64_t JsonObject::integer_or(std::string_view key, std::int64_t fallback,
-                                    std::int64_t minimum) const {
+                                    std::int64_t minimum, std::int64_t maximum) const {
   if (!has(key)) return fallback;
   const auto& value = require(key);
   if (!value.is_number_integer()) {
     reader_->fail(pointer(key), "expected an integer, got " +
                                     (value.is_number() ? value.dump() : json_kind(value)));
   }
+  const std::string range = "an integer from " + std::to_string(minimum) + " to " +
+                            std::to_string(maximum) + ", got " + value.dump();
   if (value.is_number_unsigned() && value.get<std::uint64_t>() > INT64_MAX) {
-    reader_->fail(pointer(key), "integer " + value.dump() + " is too large");
+    reader_->fail(pointer(key), "must be " + range);
   }
   const auto result = value.get<std::int64_t>();
-  if (result < minimum) {
-    reader_->fail(pointer(key), "must be >= " + std::to_string(minimum) + ", got " + value.dump());
-  }
+  if (result < minimum || result > maximum) reader_->fail(pointer(key), "must be " + range);
   return result;
 }
 

@@ -66,8 +66,9 @@ class JsonObject {
 
   double number(std::string_view key, NumberRule rule = NumberRule::Any) const;
   double number_or(std::string_view key, double fallback, NumberRule rule = NumberRule::Any) const;
-  // An integer (not 3.0) >= minimum, or `fallback` when the key is absent.
-  std::int64_t integer_or(std::string_view key, std::int64_t fallback, std::int64_t minimum) const;
+  // An integer (not 3.0) in [minimum, maximum], or `fallback` when the key is absent.
+  std::int64_t integer_or(std::string_view key, std::int64_t fallback, std::int64_t minimum,
+                          std::int64_t maximum) const;
   std::string string(std::string_view key) const;
   std::string string_or(std::string_view key, std::string fallback) const;
   std::size_t choice_or(std::string_view key, const std::vector<std::string>& choices,

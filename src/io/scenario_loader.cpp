@@ -1,12 +1,15 @@
 #include "io/scenario_loader.h"
 
 #include <charconv>
+#include <map>
 #include <cmath>
 
+#include "algebra/impedance_parser.h"
 #include "common/did_you_mean.h"
 #include "expr/symbol_table.h"
 #include "io/json_document.h"
 #include "io/json_fields.h"
+#include "io/input_limits.h"
 #include "io/json_pointer.h"
 #include "io/scenario_loader_parts.h"
 #include "io/schema_validator.h"
@@ -38,31 +41,60 @@ struct PendingParameter {
   std::string pointer;
 };
 
-// Evaluates expression parameters once the parameters they use are known (the JSON reader does
-// not keep the file's key order, so the order is that of the dependencies).
-void resolve_parameters(const JsonReader& reader, std::vector<PendingParameter> pending,
+// The parameter that closes a cycle: its own error (an unknown name, a syntax error) if it has
+// one, with the other pending parameters assumed known; otherwise the cycle itself.
+[[noreturn]] void report_cycle(const JsonReader& reader, const std::vector<PendingParameter>& pending,
+                               std::size_t at, const ParameterMap& parameters) {
+  ParameterMap assumed = parameters;
+  for (const auto& other : pending) assumed.emplace(other.name, 1.0);
+  assumed.erase(pending[at].name);
+  const JsonReader all(reader.file(), assumed);
+  all.number(nlohmann::json(pending[at].text), pending[at].pointer);
+  reader.fail(pending[at].pointer,
+              "parameter '" + pending[at].name + "' depends, through other parameters, on itself");
+}
+
+// Evaluates expression parameters in the order of their dependencies (the JSON reader does not
+// keep the file's key order): a depth-first walk with an explicit stack, each parameter
+// evaluated once after the parameters it names, so the work is linear in the total length of
+// the expressions and no chain of dependencies, however long, deepens the call stack.
+void resolve_parameters(const JsonReader& reader, const std::vector<PendingParameter>& pending,
                         ParameterMap& parameters) {
-  while (!pending.empty()) {
-    bool progress = false;
-    for (auto it = pending.begin(); it != pending.end();) {
-      try {
-        const JsonReader partial(reader.file(), parameters);
-        parameters[it->name] = partial.number(nlohmann::json(it->text), it->pointer);
-        it = pending.erase(it);
-        progress = true;
-      } catch (const InputError&) {
-        ++it;
-      }
+  std::map<std::string, std::size_t, std::less<>> index;
+  for (std::size_t i = 0; i < pending.size(); ++i) index.emplace(pending[i].name, i);
+  std::vector<std::vector<std::size_t>> uses(pending.size());
+  for (std::size_t i = 0; i < pending.size(); ++i) {
+    for (const auto& name : impedance_names(pending[i].text)) {
+      if (const auto it = index.find(name); it != index.end()) uses[i].push_back(it->second);
     }
-    if (progress) continue;
-    // Nothing can be evaluated: report the first one's own error, or a cycle.
-    ParameterMap assumed = parameters;
-    for (const auto& other : pending) assumed.emplace(other.name, 1.0);
-    assumed.erase(pending.front().name);
-    const JsonReader all(reader.file(), assumed);
-    all.number(nlohmann::json(pending.front().text), pending.front().pointer);
-    reader.fail(pending.front().pointer, "parameter '" + pending.front().name +
-                                             "' depends, through other parameters, on itself");
+  }
+  enum class State { New, Open, Done };
+  std::vector<State> state(pending.size(), State::New);
+  struct Frame {
+    std::size_t node;
+    std::size_t next = 0;  // the next entry of uses[node] to visit
+  };
+  for (std::size_t root = 0; root < pending.size(); ++root) {
+    if (state[root] != State::New) continue;
+    std::vector<Frame> stack{{root}};
+    state[root] = State::Open;
+    while (!stack.empty()) {
+      Frame& top = stack.back();
+      if (top.next < uses[top.node].size()) {
+        const std::size_t used = uses[top.node][top.next++];
+        if (state[used] == State::Open) report_cycle(reader, pending, used, parameters);
+        if (state[used] == State::New) {
+          state[used] = State::Open;
+          stack.push_back({used});
+        }
+        continue;
+      }
+      const PendingParameter& p = pending[top.node];
+      const JsonReader known(reader.file(), parameters);
+      parameters[p.name] = known.number(nlohmann::json(p.text), p.pointer);
+      state[top.node] = State::Done;
+      stack.pop_back();
+    }
   }
 }
 
@@ -102,7 +134,7 @@ ParameterMap read_parameters(const JsonObject& top, const ParameterMap& override
                                "', got " + json_kind(value));
     }
   }
-  resolve_parameters(reader, std::move(pending), parameters);
+  resolve_parameters(reader, pending, parameters);
   return parameters;
 }
 
@@ -153,7 +185,7 @@ void read_settings(const JsonObject& top, Scenario& scenario) {
   if (top.has("output")) {
     const JsonObject o(reader, top.require("output"), top.pointer("output"), {"every"},
                        "the output");
-    scenario.output.every = static_cast<int>(o.integer_or("every", 1, 1));
+    scenario.output.every = static_cast<int>(o.integer_or("every", OutputSpec{}.every, 1, kMaxOutputEvery));
   }
 }
 
@@ -171,13 +203,18 @@ Scenario build_scenario(const nlohmann::json& document, const std::string& file_
 
   if (top.has("$schema")) top.string("$schema");
   scenario.name = reader.nonempty_string(top.require("name"), top.pointer("name"));
+  if (scenario.name.size() > kMaxScenarioNameLength) {
+    reader.fail(top.pointer("name"), "a scenario name has at most " +
+                                         std::to_string(kMaxScenarioNameLength) +
+                                         " characters, got " + std::to_string(scenario.name.size()));
+  }
   if (scenario.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
                                       "0123456789_.-") != std::string::npos) {
     reader.fail(top.pointer("name"), "scenario name '" + scenario.name +
                                          "' may only use letters, digits, '_', '-' and '.'");
   }
   scenario.description = top.string_or("description", "");
-  scenario.seed = static_cast<std::uint64_t>(top.integer_or("seed", 0, 0));
+  scenario.seed = static_cast<std::uint64_t>(top.integer_or("seed", 0, 0, kMaxSeed));
   scenario.duration = top.number("duration", NumberRule::Positive);
   detail::read_plant(reader, top.require("plant"), top.pointer("plant"), scenario);
   read_initial(top, scenario);
@@ -195,6 +232,10 @@ std::string check_user_name(std::string_view name) {
   };
   const auto is_digit = [](char c) { return c >= '0' && c <= '9'; };
   if (name.empty()) return "a name may not be empty";
+  if (name.size() > expr::kMaxNameLength) {
+    return "a name has at most " + std::to_string(expr::kMaxNameLength) + " characters, got " +
+           std::to_string(name.size());
+  }
   if (!is_letter(name[0])) return "a name starts with a letter or '_'";
   for (const char c : name) {
     if (!is_letter(c) && !is_digit(c)) return "a name uses only letters, digits and '_'";
@@ -215,9 +256,10 @@ Scenario parse_scenario(const nlohmann::json& document, const std::string& file_
                         const ParameterMap& overrides) {
   // The schema is the contract; the loader's own reading finds the same structural errors
   // with better messages (did you mean, expected ranges), so its error is reported first.
-  const auto violations = validate_scenario_schema(document);
+  // It also runs first: its name-length rules hold before any of the schema's patterns is
+  // matched (std::regex recurses once per character).
   Scenario scenario = build_scenario(document, file_label, overrides);
-  if (!violations.empty()) check_scenario_schema(document, file_label);
+  check_scenario_schema(document, file_label);
   return scenario;
 }
 

@@ -3,6 +3,7 @@
 
 #include "common/did_you_mean.h"
 #include "expr/expression.h"
+#include "io/input_limits.h"
 #include "io/json_document.h"
 #include "io/json_pointer.h"
 #include "io/scenario_loader.h"
@@ -32,6 +33,10 @@ std::vector<std::string> read_stage_names(const JsonReader& reader, const nlohma
     if (!stages[i].contains("name")) reader.fail(at, "missing required key 'name' in a stage");
     const std::string name_at = json_pointer_append(at, "name");
     const std::string name = reader.nonempty_string(stages[i].at("name"), name_at);
+    if (name.size() > kMaxScenarioNameLength) {
+      reader.fail(name_at, "a stage name has at most " + std::to_string(kMaxScenarioNameLength) +
+                               " characters, got " + std::to_string(name.size()));
+    }
     if (name.find_first_not_of(
             "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-") !=
         std::string::npos) {

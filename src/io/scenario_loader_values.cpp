@@ -6,6 +6,7 @@
 #include "algebra/polynomial.h"
 #include "expr/expression.h"
 #include "io/json_document.h"
+#include "io/input_limits.h"
 #include "io/json_pointer.h"
 #include "io/scenario_loader_parts.h"
 
@@ -96,8 +97,9 @@ void read_noise(const JsonObject& object, Signal& signal) {
                              format_number(noise.bandwidth) +
                              " must be < 2 * center = " + format_number(2.0 * noise.center));
   }
-  noise.components = static_cast<int>(object.integer_or("components", 16, 1));
-  noise.seed = static_cast<std::uint64_t>(object.integer_or("seed", 0, 0));
+  noise.components = static_cast<int>(
+      object.integer_or("components", NoiseSpec{}.components, 1, kMaxNoiseComponents));
+  noise.seed = static_cast<std::uint64_t>(object.integer_or("seed", 0, 0, kMaxSeed));
 }
 
 Signal read_signal_object(const JsonReader& reader, const nlohmann::json& value,

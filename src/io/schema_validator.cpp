@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <optional>
 
 #include <valijson/adapters/nlohmann_json_adapter.hpp>
 #include <valijson/schema.hpp>
@@ -57,6 +58,53 @@ std::string pointer_of(const std::vector<std::string>& context, const nlohmann::
   return pointer;
 }
 
+// The schema's "maxLength" of a name, checked here before valijson runs: valijson checks
+// every constraint of a value, so a 500,000-character name would still reach the "pattern"
+// next to its "maxLength", and std::regex's executor recurses once per character.
+constexpr std::size_t kMaxPatternedLength = 100;
+
+std::optional<SchemaViolation> too_long(const std::string& text, const std::string& pointer) {
+  if (text.size() <= kMaxPatternedLength) return std::nullopt;
+  return SchemaViolation{pointer, "String should be no more than " +
+                                      std::to_string(kMaxPatternedLength) + " characters (has " +
+                                      std::to_string(text.size()) + ")."};
+}
+
+std::optional<SchemaViolation> too_long_key(const nlohmann::json& object,
+                                            const std::string& pointer) {
+  if (!object.is_object()) return std::nullopt;
+  for (const auto& [key, value] : object.items()) {
+    if (auto v = too_long(key, json_pointer_append(pointer, key))) return v;
+  }
+  return std::nullopt;
+}
+
+// The strings the schema matches against a pattern: /name, the keys of /parameters, and in each
+// stage its name and the keys of its latch object.
+std::optional<SchemaViolation> overlong_patterned_string(const nlohmann::json& document) {
+  if (!document.is_object()) return std::nullopt;
+  if (const auto it = document.find("name"); it != document.end() && it->is_string()) {
+    if (auto v = too_long(it->get_ref<const std::string&>(), "/name")) return v;
+  }
+  if (const auto it = document.find("parameters"); it != document.end()) {
+    if (auto v = too_long_key(*it, "/parameters")) return v;
+  }
+  const auto stages = document.find("stages");
+  if (stages == document.end() || !stages->is_array()) return std::nullopt;
+  for (std::size_t i = 0; i < stages->size(); ++i) {
+    const auto& stage = (*stages)[i];
+    if (!stage.is_object()) continue;
+    const std::string at = json_pointer_append("/stages", i);
+    if (const auto it = stage.find("name"); it != stage.end() && it->is_string()) {
+      if (auto v = too_long(it->get_ref<const std::string&>(), at + "/name")) return v;
+    }
+    if (const auto it = stage.find("latch"); it != stage.end()) {
+      if (auto v = too_long_key(*it, at + "/latch")) return v;
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::string_view scenario_schema_text() {
@@ -68,6 +116,7 @@ std::vector<SchemaViolation> validate_scenario_schema(const nlohmann::json& docu
   valijson::ValidationResults results;
   std::vector<SchemaViolation> violations;
   std::vector<std::size_t> depth;
+  if (auto overlong = overlong_patterned_string(document)) return {*overlong};
   if (validator.validate(scenario_schema(), valijson::adapters::NlohmannJsonAdapter(document),
                          &results)) {
     return violations;

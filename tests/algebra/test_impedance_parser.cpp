@@ -155,5 +155,58 @@ TEST(ImpedanceParser, ReservedNamesAreNotLookedUp) {
   EXPECT_TRUE(same_function(parse_impedance("s + pi", p), s + std::numbers::pi));
 }
 
+// Issue 14, class 1: nesting cannot exhaust the stack. Inputs are generated, not stored.
+int rejected_column(const std::string& text) {
+  try {
+    parse_impedance(text, kParameters);
+  } catch (const InputError& e) {
+    return e.where().column.value_or(-1);
+  }
+  ADD_FAILURE() << "accepted";
+  return 0;
+}
+
+TEST(ImpedanceParserLimits, DeepParenthesesAreRefusedAtTheFirstTooDeepOne) {
+  for (const std::size_t levels : {std::size_t{101}, std::size_t{100'000}}) {
+    const std::string deep = std::string(levels, '(') + "s" + std::string(levels, ')');
+    EXPECT_EQ(rejected_column(deep), kMaxImpedanceNesting + 1);
+  }
+  const std::string at_limit = std::string(kMaxImpedanceNesting, '(') + "s" +
+                               std::string(kMaxImpedanceNesting, ')');
+  EXPECT_TRUE(same_function(parse_impedance(at_limit, kParameters), s));
+}
+
+TEST(ImpedanceParserLimits, AMillionSignsAreALoopNotARecursion) {
+  // An even number of '-' is +s, an odd number -s.
+  EXPECT_TRUE(same_function(parse_impedance(std::string(1'000'000, '-') + "s", kParameters), s));
+  EXPECT_TRUE(
+      same_function(parse_impedance(std::string(999'999, '-') + "s", kParameters), -1.0 * s));
+  EXPECT_TRUE(same_function(parse_impedance("-+-s^2", kParameters), s * s));
+}
+
+// Class 4: no result above kMaxImpedanceDegree, refused at the operator that would exceed it.
+TEST(ImpedanceParserLimits, DegreeIsCappedAtTheOperator) {
+  EXPECT_EQ(rejected_column("(s^32 + 1)^32"), 11);
+  EXPECT_EQ(rejected_column("s^32*s^32*s"), 10);
+  EXPECT_EQ(rejected_column("1/(s^32*s^32*s)"), 13);
+  EXPECT_EQ(rejected_column("s^32*s^32 + 1/s"), 11);
+  const Rational z = parse_impedance("(s^32 + 1)*(s^32 - 1)", kParameters);
+  EXPECT_EQ(z.num().degree(), kMaxImpedanceDegree);
+  try {
+    parse_impedance("(s^32 + 1)^32", kParameters);
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.message(), "the power has degree 1024; at most 64 is allowed");
+  }
+  EXPECT_THROW(from_coefficients(std::vector<double>(kMaxImpedanceDegree + 2, 1.0), {1.0}),
+               InputError);
+  EXPECT_NO_THROW(from_coefficients(std::vector<double>(kMaxImpedanceDegree + 1, 1.0), {1.0}));
+}
+
+TEST(ImpedanceParser, NamesAreListedInOrderOfFirstUse) {
+  EXPECT_EQ(impedance_names("Kt*Kw/(Kt + s*pi + M)"),
+            (std::vector<std::string>{"Kt", "Kw", "M"}));
+  EXPECT_TRUE(impedance_names("2 $ K").empty());
+}
+
 }  // namespace
 }  // namespace hic

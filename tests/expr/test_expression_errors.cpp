@@ -3,6 +3,7 @@
 
 #include "common/error.h"
 #include "expr/expression.h"
+#include "expr/symbol_table.h"
 
 namespace hic::expr {
 namespace {
@@ -121,6 +122,31 @@ TEST(ExpressionErrors, PlacedInsideAScenarioFile) {
               "peg.json: /stages/0/axes/1/command/x: column 6: unknown name 'Kx' (did you mean "
               "'Kp'?)");
   }
+}
+
+// Issue 14, classes 2 and 9: muparser's limits (muParserDef.h, 2.3.3: 100 characters per
+// name, 20,000 per expression) are InputErrors that state them; none escapes as mu::ParserError.
+TEST(ExpressionErrors, MuparserLimitsAreStatedCorrectly) {
+  const Failure name = failure_of(std::string(kMaxNameLength + 1, 'a') + " + 1", kNames);
+  EXPECT_EQ(name.message, "a name is longer than 100 characters");
+  std::string long_text = "1";
+  while (long_text.size() <= 20'000) long_text += "+1";
+  const Failure text = failure_of(long_text, kNames);
+  EXPECT_EQ(text.message, "the expression is longer than 20000 characters");
+}
+
+TEST(ExpressionErrors, ALongVariableNameIsAnInputErrorNotAParserError) {
+  const std::string long_name(kMaxNameLength + 1, 'v');
+  SymbolTable table;
+  EXPECT_THROW(table.define(long_name), InputError);
+  EXPECT_NO_THROW(table.define(std::string(kMaxNameLength, 'v')));
+  // check_expression defines its names itself: the same rule.
+  EXPECT_THROW(check_expression("t", {"t", long_name}), InputError);
+}
+
+TEST(ExpressionErrors, DeepParenthesesDoNotCrash) {
+  const std::string deep = std::string(9'000, '(') + "t" + std::string(9'000, ')');
+  EXPECT_NO_THROW(check_expression(deep, kNames));
 }
 
 }  // namespace
