@@ -247,8 +247,7 @@ class Parser {
       case TokenKind::LParen: {
         const Token& open = advance();
         if (++depth_ > kMaxImpedanceNesting) {
-          fail("parentheses nested more than " + std::to_string(kMaxImpedanceNesting) +
-                   " deep",
+          fail("parentheses nested more than " + std::to_string(kMaxImpedanceNesting) + " deep",
                open.column);
         }
         Rational inner = expression();
@@ -357,23 +356,6 @@ Polynomial checked_polynomial(const std::vector<double>& descending, const std::
 Rational parse_impedance(std::string_view text,
                          const std::map<std::string, double, std::less<>>& parameters) {
   return Parser(text, parameters).parse();
-}
-
-std::vector<std::string> impedance_names(std::string_view text) {
-  std::vector<std::string> names;
-  std::vector<Token> tokens;
-  try {
-    tokens = tokenize(text);
-  } catch (const InputError&) {
-    return names;
-  }
-  for (const Token& token : tokens) {
-    if (token.kind != TokenKind::Identifier || token.text == "s" || token.text == "pi") continue;
-    if (std::find(names.begin(), names.end(), token.text) == names.end()) {
-      names.emplace_back(token.text);
-    }
-  }
-  return names;
 }
 
 Rational from_coefficients(const std::vector<double>& num_desc,

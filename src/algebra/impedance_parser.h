@@ -24,10 +24,6 @@ inline constexpr int kMaxImpedanceDegree = 64;
 // '(' level; a limit keeps "((((...s...))))" with 10^5 levels an input error, not a crash.
 inline constexpr int kMaxImpedanceNesting = 100;
 
-// The names an expression uses besides s and pi, in order of first use (for the loader's
-// dependency order); empty when the text does not tokenize (parse_impedance then reports it).
-std::vector<std::string> impedance_names(std::string_view text);
-
 // Parses an expression in s over named parameters into one Rational: the arithmetic is exact
 // polynomial arithmetic on coefficients; common factors are cancelled once, at the end
 // (Rational::reduced()). `s` and `pi` are reserved names and never looked up in `parameters`.

@@ -31,8 +31,8 @@ Expression::Expression(std::string_view text, const SymbolTable& symbols)
     for (const auto& name : names) parser_->DefineVar(name, symbols.find(name));
   } catch (const mu::ParserError& error) {
     // SymbolTable::define keeps names within muparser's rules; this is the net under it.
-    throw InputError("cannot use the name '" + error.GetToken() + "' in an expression: " +
-                     translate_parse_error(error, "", names).message());
+    throw InputError("cannot use the name '" + error.GetToken() +
+                     "' in an expression: " + translate_parse_error(error, "", names).message());
   }
   compile(*parser_, text_, names);
   used_ = used_variables(*parser_, text_, names);

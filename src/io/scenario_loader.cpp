@@ -1,15 +1,15 @@
 #include "io/scenario_loader.h"
 
 #include <charconv>
-#include <map>
 #include <cmath>
+#include <map>
 
-#include "algebra/impedance_parser.h"
 #include "common/did_you_mean.h"
 #include "expr/symbol_table.h"
+#include "io/dependency_order.h"
+#include "io/input_limits.h"
 #include "io/json_document.h"
 #include "io/json_fields.h"
-#include "io/input_limits.h"
 #include "io/json_pointer.h"
 #include "io/scenario_loader_parts.h"
 #include "io/schema_validator.h"
@@ -43,8 +43,9 @@ struct PendingParameter {
 
 // The parameter that closes a cycle: its own error (an unknown name, a syntax error) if it has
 // one, with the other pending parameters assumed known; otherwise the cycle itself.
-[[noreturn]] void report_cycle(const JsonReader& reader, const std::vector<PendingParameter>& pending,
-                               std::size_t at, const ParameterMap& parameters) {
+[[noreturn]] void report_cycle(const JsonReader& reader,
+                               const std::vector<PendingParameter>& pending, std::size_t at,
+                               const ParameterMap& parameters) {
   ParameterMap assumed = parameters;
   for (const auto& other : pending) assumed.emplace(other.name, 1.0);
   assumed.erase(pending[at].name);
@@ -54,47 +55,22 @@ struct PendingParameter {
               "parameter '" + pending[at].name + "' depends, through other parameters, on itself");
 }
 
-// Evaluates expression parameters in the order of their dependencies (the JSON reader does not
-// keep the file's key order): a depth-first walk with an explicit stack, each parameter
-// evaluated once after the parameters it names, so the work is linear in the total length of
-// the expressions and no chain of dependencies, however long, deepens the call stack.
+// Evaluates expression parameters once each, after the parameters they use.
 void resolve_parameters(const JsonReader& reader, const std::vector<PendingParameter>& pending,
                         ParameterMap& parameters) {
-  std::map<std::string, std::size_t, std::less<>> index;
+  std::map<std::string_view, std::size_t, std::less<>> index;
   for (std::size_t i = 0; i < pending.size(); ++i) index.emplace(pending[i].name, i);
   std::vector<std::vector<std::size_t>> uses(pending.size());
   for (std::size_t i = 0; i < pending.size(); ++i) {
-    for (const auto& name : impedance_names(pending[i].text)) {
+    for (const auto name : identifiers_in(pending[i].text)) {
       if (const auto it = index.find(name); it != index.end()) uses[i].push_back(it->second);
     }
   }
-  enum class State { New, Open, Done };
-  std::vector<State> state(pending.size(), State::New);
-  struct Frame {
-    std::size_t node;
-    std::size_t next = 0;  // the next entry of uses[node] to visit
-  };
-  for (std::size_t root = 0; root < pending.size(); ++root) {
-    if (state[root] != State::New) continue;
-    std::vector<Frame> stack{{root}};
-    state[root] = State::Open;
-    while (!stack.empty()) {
-      Frame& top = stack.back();
-      if (top.next < uses[top.node].size()) {
-        const std::size_t used = uses[top.node][top.next++];
-        if (state[used] == State::Open) report_cycle(reader, pending, used, parameters);
-        if (state[used] == State::New) {
-          state[used] = State::Open;
-          stack.push_back({used});
-        }
-        continue;
-      }
-      const PendingParameter& p = pending[top.node];
-      const JsonReader known(reader.file(), parameters);
-      parameters[p.name] = known.number(nlohmann::json(p.text), p.pointer);
-      state[top.node] = State::Done;
-      stack.pop_back();
-    }
+  const DependencyOrder order = dependency_order(uses);
+  if (order.cycle) report_cycle(reader, pending, *order.cycle, parameters);
+  for (const std::size_t i : order.order) {
+    const JsonReader known(reader.file(), parameters);
+    parameters[pending[i].name] = known.number(nlohmann::json(pending[i].text), pending[i].pointer);
   }
 }
 
@@ -176,7 +152,8 @@ void read_settings(const JsonObject& top, Scenario& scenario) {
                        {"method", "rtol", "atol", "max_step"}, "the solver");
     const SolverSpec defaults;
     scenario.solver.method = static_cast<SolverSpec::Method>(s.choice_or(
-        "method", {std::begin(scenario::kSolverMethodNames), std::end(scenario::kSolverMethodNames)},
+        "method",
+        {std::begin(scenario::kSolverMethodNames), std::end(scenario::kSolverMethodNames)},
         static_cast<std::size_t>(defaults.method)));
     scenario.solver.rtol = s.number_or("rtol", defaults.rtol, NumberRule::Positive);
     scenario.solver.atol = s.number_or("atol", defaults.atol, NumberRule::Positive);
@@ -185,7 +162,8 @@ void read_settings(const JsonObject& top, Scenario& scenario) {
   if (top.has("output")) {
     const JsonObject o(reader, top.require("output"), top.pointer("output"), {"every"},
                        "the output");
-    scenario.output.every = static_cast<int>(o.integer_or("every", OutputSpec{}.every, 1, kMaxOutputEvery));
+    scenario.output.every =
+        static_cast<int>(o.integer_or("every", OutputSpec{}.every, 1, kMaxOutputEvery));
   }
 }
 
@@ -204,9 +182,9 @@ Scenario build_scenario(const nlohmann::json& document, const std::string& file_
   if (top.has("$schema")) top.string("$schema");
   scenario.name = reader.nonempty_string(top.require("name"), top.pointer("name"));
   if (scenario.name.size() > kMaxScenarioNameLength) {
-    reader.fail(top.pointer("name"), "a scenario name has at most " +
-                                         std::to_string(kMaxScenarioNameLength) +
-                                         " characters, got " + std::to_string(scenario.name.size()));
+    reader.fail(top.pointer("name"),
+                "a scenario name has at most " + std::to_string(kMaxScenarioNameLength) +
+                    " characters, got " + std::to_string(scenario.name.size()));
   }
   if (scenario.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
                                       "0123456789_.-") != std::string::npos) {

@@ -3,6 +3,7 @@
 
 #include "common/did_you_mean.h"
 #include "expr/expression.h"
+#include "io/dependency_order.h"
 #include "io/input_limits.h"
 #include "io/json_document.h"
 #include "io/json_pointer.h"
@@ -76,31 +77,36 @@ std::vector<Latch> read_latches(const JsonObject& stage_object, const Scenario& 
     }
     pending.push_back({name, reader.nonempty_string(expression, latch_at), latch_at});
   }
-  Stage placed;
-  while (!pending.empty()) {
-    bool progress = false;
-    for (auto it = pending.begin(); it != pending.end();) {
-      const auto names =
-          symbols_for(scenario, &placed, ExpressionContext::Measure, placed.latches.size());
-      try {
-        expr::check_expression(it->expression, names);
-      } catch (const InputError&) {
-        ++it;
-        continue;
-      }
-      placed.latches.push_back(std::move(*it));
-      it = pending.erase(it);
-      progress = true;
+  // Each latch once, after the latches it uses (dependency_order), then checked against the
+  // names available at its place; a cycle is reported at the latch it returns to, unless that
+  // latch has an error of its own (with the other latches assumed known).
+  std::map<std::string_view, std::size_t, std::less<>> index;
+  for (std::size_t i = 0; i < pending.size(); ++i) index.emplace(pending[i].name, i);
+  std::vector<std::vector<std::size_t>> uses(pending.size());
+  for (std::size_t i = 0; i < pending.size(); ++i) {
+    for (const auto name : identifiers_in(pending[i].expression)) {
+      if (const auto it = index.find(name); it != index.end()) uses[i].push_back(it->second);
     }
-    if (progress) continue;
-    // No latch can be placed: report a real error in the first, or a cycle.
-    Stage others = placed;
-    for (std::size_t k = 1; k < pending.size(); ++k) others.latches.push_back(pending[k]);
+  }
+  const DependencyOrder order = dependency_order(uses);
+  if (order.cycle) {
+    const Latch& looped = pending[*order.cycle];
+    Stage others;
+    for (const auto& latch : pending) {
+      if (latch.name != looped.name) others.latches.push_back(latch);
+    }
     check_expression_at(
-        reader, pending.front().expression, pending.front().pointer,
+        reader, looped.expression, looped.pointer,
         symbols_for(scenario, &others, ExpressionContext::Measure, others.latches.size()));
-    reader.fail(pending.front().pointer,
-                "latch '" + pending.front().name + "' depends, through other latches, on itself");
+    reader.fail(looped.pointer,
+                "latch '" + looped.name + "' depends, through other latches, on itself");
+  }
+  Stage placed;
+  for (const std::size_t i : order.order) {
+    check_expression_at(
+        reader, pending[i].expression, pending[i].pointer,
+        symbols_for(scenario, &placed, ExpressionContext::Measure, placed.latches.size()));
+    placed.latches.push_back(pending[i]);
   }
   return placed.latches;
 }

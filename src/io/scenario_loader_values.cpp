@@ -5,8 +5,8 @@
 #include "algebra/impedance_parser.h"
 #include "algebra/polynomial.h"
 #include "expr/expression.h"
-#include "io/json_document.h"
 #include "io/input_limits.h"
+#include "io/json_document.h"
 #include "io/json_pointer.h"
 #include "io/scenario_loader_parts.h"
 
@@ -98,7 +98,7 @@ void read_noise(const JsonObject& object, Signal& signal) {
                              " must be < 2 * center = " + format_number(2.0 * noise.center));
   }
   noise.components = static_cast<int>(
-      object.integer_or("components", NoiseSpec{}.components, 1, kMaxNoiseComponents));
+      object.integer_or("components", scenario::NoiseSpec{}.components, 1, kMaxNoiseComponents));
   noise.seed = static_cast<std::uint64_t>(object.integer_or("seed", 0, 0, kMaxSeed));
 }
 

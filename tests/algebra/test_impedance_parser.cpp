@@ -171,8 +171,8 @@ TEST(ImpedanceParserLimits, DeepParenthesesAreRefusedAtTheFirstTooDeepOne) {
     const std::string deep = std::string(levels, '(') + "s" + std::string(levels, ')');
     EXPECT_EQ(rejected_column(deep), kMaxImpedanceNesting + 1);
   }
-  const std::string at_limit = std::string(kMaxImpedanceNesting, '(') + "s" +
-                               std::string(kMaxImpedanceNesting, ')');
+  const std::string at_limit =
+      std::string(kMaxImpedanceNesting, '(') + "s" + std::string(kMaxImpedanceNesting, ')');
   EXPECT_TRUE(same_function(parse_impedance(at_limit, kParameters), s));
 }
 
@@ -200,12 +200,6 @@ TEST(ImpedanceParserLimits, DegreeIsCappedAtTheOperator) {
   EXPECT_THROW(from_coefficients(std::vector<double>(kMaxImpedanceDegree + 2, 1.0), {1.0}),
                InputError);
   EXPECT_NO_THROW(from_coefficients(std::vector<double>(kMaxImpedanceDegree + 1, 1.0), {1.0}));
-}
-
-TEST(ImpedanceParser, NamesAreListedInOrderOfFirstUse) {
-  EXPECT_EQ(impedance_names("Kt*Kw/(Kt + s*pi + M)"),
-            (std::vector<std::string>{"Kt", "Kw", "M"}));
-  EXPECT_TRUE(impedance_names("2 $ K").empty());
 }
 
 }  // namespace

@@ -21,8 +21,7 @@ json port_scenario() {
           {"duration", 1.0},
           {"parameters", {{"M", 1.0}, {"B", 40.0}, {"Ke", 2000.0}}},
           {"plant", {{"type", "port"}, {"environment", {{{"impedance", "Ke/s"}}}}}},
-          {"stages",
-           {{{"name", "a"}, {"axes", {{{"mode", "force"}, {"impedance", "M*s + B"}}}}}}}};
+          {"stages", {{{"name", "a"}, {"axes", {{{"mode", "force"}, {"impedance", "M*s + B"}}}}}}}};
 }
 
 InputError rejection(const json& document) {
@@ -51,7 +50,8 @@ bool contains(const std::string& text, const std::string& part) {
 
 TEST(JsonLimits, NestingDeeperThanTheLimitIsRefusedAtItsBracket) {
   const std::string prefix = "{\"parameters\": {\"a\": ";
-  const std::string deep = prefix + std::string(1'000'000, '[') + std::string(1'000'000, ']') + "}}";
+  const std::string deep =
+      prefix + std::string(1'000'000, '[') + std::string(1'000'000, ']') + "}}";
   const auto e = text_rejection(deep);
   EXPECT_EQ(e.where().file, "doc.json");
   // The bracket that opens level kMaxJsonDepth + 1: the two braces are levels 1 and 2.
@@ -60,8 +60,8 @@ TEST(JsonLimits, NestingDeeperThanTheLimitIsRefusedAtItsBracket) {
                                         ": arrays and objects nested more than 64 deep"))
       << e.message();
   // At the limit it parses; brackets inside strings do not count.
-  const std::string ok = std::string(kMaxJsonDepth, '[') + "\"[[[[\"" +
-                         std::string(kMaxJsonDepth, ']');
+  const std::string ok =
+      std::string(kMaxJsonDepth, '[') + "\"[[[[\"" + std::string(kMaxJsonDepth, ']');
   EXPECT_NO_THROW(parse_json_text(ok, "doc.json"));
 }
 
@@ -118,11 +118,15 @@ TEST(InputLimits, IntegersOutsideTheirRangeAreRefusedNotTruncated) {
   doc["output"]["every"] = kMaxOutputEvery;
   EXPECT_EQ(parse_scenario(doc, "doc.json", {}).output.every, kMaxOutputEvery);
 
-  for (const auto components : {json(4294967299), json(2147483648), json(kMaxNoiseComponents + 1)}) {
+  for (const auto components :
+       {json(4294967299), json(2147483648), json(kMaxNoiseComponents + 1)}) {
     doc = port_scenario();
-    doc["stages"][0]["axes"][0]["command"] = {
-        {"F", {{"type", "noise"}, {"rms", 1}, {"center", 10}, {"bandwidth", 1},
-               {"components", components}}}};
+    doc["stages"][0]["axes"][0]["command"] = {{"F",
+                                               {{"type", "noise"},
+                                                {"rms", 1},
+                                                {"center", 10},
+                                                {"bandwidth", 1},
+                                                {"components", components}}}};
     e = rejection(doc);
     EXPECT_EQ(e.where().pointer, "/stages/0/axes/0/command/F/components");
     EXPECT_TRUE(contains(e.message(), "from 1 to 10000")) << e.message();

@@ -28,16 +28,17 @@ PYEOF
 }
 
 # Class 1: nesting depth.
-deep=$("$PY" -c 'print("(" * 100000 + "s" + ")" * 100000)')
+# (one argument holds at most 128 KiB: 60,000 levels; the unit tests go to 10^5 and 10^6)
+deep=$("$PY" -c 'print("(" * 60000 + "s" + ")" * 60000)')
 expect2 "column 101: parentheses nested more than 100 deep" check-duality --env "$deep" \
   --manipulator "s" --mode position
-signs=$("$PY" -c 'print("-" * 1000000 + "s")')
+signs=$("$PY" -c 'print("-" * 130000 + "s")')
 run check-duality --env "$signs" --manipulator "s + 1" --mode position
-[ "$got" -le 2 ] || fail "a million '-' signs: exit $got"
+[ "$got" -le 2 ] || fail "130,000 '-' signs: exit $got"
 scenario deep_number 'd["duration"] = "(" * 100000 + "1" + ")" * 100000'
 expect2 "deep_number.json: /duration: column 101: parentheses nested" validate "$WORK/deep_number.json"
 "$PY" -c 'print("{\"parameters\": {\"a\": " + "[" * 1000000 + "]" * 1000000 + "}}")' >"$WORK/deep_array.json"
-expect2 "deep_array.json: invalid JSON at line 1, column 80: arrays and objects nested more than 64 deep" \
+expect2 "deep_array.json: invalid JSON at line 1, column 84: arrays and objects nested more than 64 deep" \
   validate "$WORK/deep_array.json"
 scenario long_name 'd["name"] = "n" * 500000'
 expect2 "long_name.json: /name: a scenario name has at most 100 characters, got 500000" \
