@@ -42,6 +42,10 @@ std::string single_quoted(const std::string& text) {
 std::string terminal(const std::string& output, int width, int height) {
   const std::string ext = extension_of(output);
   const std::string size = " size " + std::to_string(width) + "," + std::to_string(height);
+  if (ext == ".pdf") {
+    return "set terminal pdfcairo size " + format_shortest(width / 100.0) + "in," +
+           format_shortest(height / 100.0) + "in noenhanced font \"sans,9\"";
+  }
   if (ext == ".svg") {
     return "set terminal svg" + size +
            " dynamic noenhanced font \"sans,11\" background rgb \"white\"";
@@ -49,7 +53,7 @@ std::string terminal(const std::string& output, int width, int height) {
   if (ext == ".png") {
     return "set terminal pngcairo" + size + " noenhanced font \"sans,10\" background rgb \"white\"";
   }
-  throw InputError("plot output '" + output + "' must end in .svg or .png");
+  throw InputError("plot output '" + output + "' must end in .svg, .png or .pdf");
 }
 
 // A datablock: "x y" rows; a NaN ends the current line segment (a blank line).
@@ -72,15 +76,44 @@ void datablock(std::ostream& out, const std::string& name, const PlotSeries& s) 
   out << "EOD\n";
 }
 
+// Colours that stay apart on screen and in print (Okabe and Ito's palette, then two more),
+// one per series in order; series beyond them repeat the colours dashed.
+constexpr const char* kColours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00",
+                                    "#56B4E9", "#000000", "#F0E442", "#7F3C8D", "#8C564B"};
+constexpr std::size_t kColourCount = sizeof kColours / sizeof kColours[0];
+
+std::string range_text(const AxisRange& r) {
+  return "[" + (r.low ? format_shortest(*r.low) : std::string("*")) + ":" +
+         (r.high ? format_shortest(*r.high) : std::string("*")) + "]";
+}
+
 void panel_commands(std::ostream& out, const PlotPanel& p, std::size_t index, bool single,
                     const std::string& title) {
-  out << "unset arrow\nunset label\nunset logscale\nset grid\nset key outside right top\n"
-         "set autoscale xfix\n";
+  out << "unset arrow\nunset label\nunset logscale\nset grid\nset autoscale\n";
+  switch (p.key) {
+    case KeyPlace::OutsideRight:
+      out << "set key outside right top noopaque nobox spacing 1 samplen 4 font \",9\"\n";
+      break;
+    case KeyPlace::InsideCompact:
+      out << "set key inside left bottom opaque box spacing 0.9 samplen 2 font \",8\"\n";
+      break;
+    case KeyPlace::None:
+      out << "unset key\n";
+      break;
+  }
   out << (single && !title.empty() ? "set title " + quoted(title) : std::string("unset title"))
       << '\n';
   out << "set xlabel " << quoted(p.xlabel) << "\nset ylabel " << quoted(p.ylabel) << '\n';
   out << (p.log_x ? "set logscale x\nset format x \"%g\"\n" : "set format x \"% h\"\n");
-  out << (p.equal_aspect ? "set size ratio -1\n" : "set size noratio\n");
+  out << (p.log_y ? "set logscale y\nset format y \"%g\"\n" : "set format y \"% h\"\n");
+  // x: exactly the data (or the range asked for); y: a margin above and below the data, so
+  // that a constant command at the top of the range stays visible (no extension to the tics).
+  out << "set autoscale xfix\nset autoscale yfix\n";
+  out << (p.equal_aspect ? "set size ratio -1\nset offsets graph 0.02, graph 0.02, graph 0.02, "
+                           "graph 0.02\n"
+                         : "set size noratio\nset offsets 0, 0, graph 0.05, graph 0.05\n");
+  if (p.xrange.low || p.xrange.high) out << "set xrange " << range_text(p.xrange) << '\n';
+  if (p.yrange.low || p.yrange.high) out << "set yrange " << range_text(p.yrange) << '\n';
   for (std::size_t m = 0; m < p.markers.size(); ++m) {
     const auto& mk = p.markers[m];
     out << "set arrow from " << format_shortest(mk.x) << ", graph 0 to " << format_shortest(mk.x)
@@ -91,14 +124,41 @@ void panel_commands(std::ostream& out, const PlotPanel& p, std::size_t index, bo
   out << "plot ";
   for (std::size_t s = 0; s < p.series.size(); ++s) {
     const auto& series = p.series[s];
-    out << (s ? ", \\\n     " : "") << "$d" << index << '_' << s << " using 1:2 with "
-        << (series.style.empty() ? "lines lw 1.5" : series.style) << " title "
-        << quoted(series.label);
+    std::string style = series.style;
+    if (style.empty()) {
+      style = std::string("lines lw 1.5 lc rgb \"") + kColours[s % kColourCount] + "\"" +
+              (s >= kColourCount ? " dt 2" : "");
+    }
+    out << (s ? ", \\\n     " : "") << "$d" << index << '_' << s << " using 1:2 with " << style
+        << " title " << quoted(series.label);
   }
   out << '\n';
 }
 
 }  // namespace
+
+AxisRange parse_axis_range(const std::string& option, const std::string& text) {
+  const std::size_t colon = text.find(':');
+  const auto fail = [&](const std::string& why) {
+    throw InputError(option + " '" + text + "': " + why + "; expected LO:HI, LO: or :HI, e.g. 0:2.5");
+  };
+  if (colon == std::string::npos) fail("no ':'");
+  const auto end = [&](const std::string& part) -> std::optional<double> {
+    if (part.empty()) return std::nullopt;
+    std::size_t used = 0;
+    double value = 0.0;
+    try {
+      value = std::stod(part, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != part.size() || !std::isfinite(value)) fail("'" + part + "' is not a finite number");
+    return value;
+  };
+  AxisRange r{end(text.substr(0, colon)), end(text.substr(colon + 1))};
+  if (r.low && r.high && !(*r.low < *r.high)) fail("LO must be below HI");
+  return r;
+}
 
 std::string gnuplot_script(const Figure& f, const std::string& output) {
   if (f.panels.empty()) throw InputError("nothing to plot: the figure has no panels");
@@ -114,7 +174,13 @@ std::string gnuplot_script(const Figure& f, const std::string& output) {
   }
   const bool single = f.panels.size() == 1;
   if (!single) {
+    // Fixed left and right margins: the panels' time axes line up whatever their tic labels
+    // and legends.
     out << "set multiplot layout " << f.panels.size() << ",1 title " << quoted(f.title) << '\n';
+    bool key_outside = false;
+    for (const auto& panel : f.panels) key_outside = key_outside || panel.key == KeyPlace::OutsideRight;
+    out << "set lmargin at screen 0.1\nset rmargin at screen " << (key_outside ? "0.78" : "0.96")
+        << '\n';
   }
   for (std::size_t p = 0; p < f.panels.size(); ++p) {
     panel_commands(out, f.panels[p], p, single, f.title);
@@ -177,6 +243,11 @@ void render_figure(const Figure& figure, const std::string& output,
   }
   const bool made =
       std::filesystem::exists(tmp_output, ec) && std::filesystem::file_size(tmp_output, ec) > 0;
+  // gnuplot names the file it was given: the user's name, not the temporary one.
+  for (std::size_t at = 0; (at = messages.find(tmp_output, at)) != std::string::npos;) {
+    messages.replace(at, tmp_output.size(), output);
+    at += output.size();
+  }
   if (code != 0 || !made) {
     std::filesystem::remove(tmp_output, ec);
     throw IoError("gnuplot failed (exit status " + std::to_string(code) + ") drawing '" + output +

@@ -3,7 +3,8 @@
 // vertically, each with its series, axis labels and optional vertical markers (stage
 // boundaries). The script is generated text; the data travel inside it as datablocks, and
 // gnuplot reads it on stdin. The terminal follows the output's extension: .svg -> svg,
-// .png -> pngcairo. docs/plots.md.
+// .png -> pngcairo, .pdf -> pdfcairo. docs/plots.md.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,22 +21,42 @@ struct VerticalMarker {
   std::string label;  // printed at the top of the panel
 };
 
+// An axis range; an absent end is autoscaled ("LO:HI", ":HI", "LO:" on the command line).
+struct AxisRange {
+  std::optional<double> low, high;
+};
+
+// Parses "LO:HI" with either end optional; throws InputError naming `option` otherwise
+// (not two numbers, or LO >= HI).
+AxisRange parse_axis_range(const std::string& option, const std::string& text);
+
+enum class KeyPlace {
+  OutsideRight,  // beside the panel (time plots: the curves keep the whole width)
+  InsideCompact,  // small, boxed, inside the panel's bottom left corner (Bode magnitude)
+  None            // no legend (a panel that repeats the one above: Bode phase)
+};
+
 struct PlotPanel {
   std::vector<PlotSeries> series;
   std::string xlabel, ylabel;  // with units: "time t (s)"
-  bool log_x = false;
+  bool log_x = false, log_y = false;
+  AxisRange xrange, yrange;
   bool equal_aspect = false;            // same scale on both axes (a path in the plane)
   std::vector<VerticalMarker> markers;  // stage boundaries
+  KeyPlace key = KeyPlace::OutsideRight;
 };
 
 struct Figure {
   std::string title;
   std::vector<PlotPanel> panels;
-  int width = 900, height = 600;  // pixels (svg: user units)
+  int width = 900, height = 600;  // pixels (svg: user units; pdf: 100 px per inch)
 };
 
-// The gnuplot script that draws `figure` into `output` (.svg or .png). Throws InputError for
-// another extension, an empty figure or a series whose x and y differ in length.
+// The gnuplot script that draws `figure` into `output` (.svg, .png or .pdf). Panels of a
+// multi-panel figure share the left and right margins, so their horizontal axes line up;
+// autoscaled y ranges get a 5 % margin above and below, so that a constant command is not
+// hidden under the border. Throws InputError for another extension, an empty figure or a
+// series whose x and y differ in length.
 std::string gnuplot_script(const Figure& figure, const std::string& output);
 
 // Runs gnuplot on the script (on stdin). The executable is $HIC_GNUPLOT if set, else

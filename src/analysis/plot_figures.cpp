@@ -97,18 +97,71 @@ std::vector<VerticalMarker> stage_markers(const Trace& trace, const std::string&
   return markers;
 }
 
+std::vector<std::string> default_columns(const Trace& trace, const std::string& x_column) {
+  std::vector<std::string> positions, forces;
+  for (const auto& name : trace.names) {
+    const std::string unit = column_unit(name);
+    const bool motion = name.rfind("x", 0) == 0;  // x<i>, xm<i>; not p<i> (the tool)
+    if (unit == "m" && motion) positions.push_back(name);
+    if (unit == "N" && name.rfind("F", 0) == 0) forces.push_back(name);
+  }
+  positions.insert(positions.end(), forces.begin(), forces.end());
+  if (!positions.empty()) return positions;
+  for (std::size_t k = 0; k < trace.names.size(); ++k) {
+    if (!trace.is_text[k] && trace.names[k] != x_column) positions.push_back(trace.names[k]);
+  }
+  return positions;
+}
+
+namespace {
+
+// Columns grouped by unit, in order of first appearance; unknown units one group each.
+std::vector<std::vector<std::string>> unit_groups(const std::vector<std::string>& columns) {
+  std::vector<std::vector<std::string>> groups;
+  std::vector<std::string> units;
+  for (const auto& c : columns) {
+    const std::string unit = column_unit(c);
+    const auto it = unit.empty() ? units.end() : std::find(units.begin(), units.end(), unit);
+    if (it == units.end()) {
+      units.push_back(unit);
+      groups.push_back({c});
+    } else {
+      groups[static_cast<std::size_t>(it - units.begin())].push_back(c);
+    }
+  }
+  return groups;
+}
+
+}  // namespace
+
+Figure trace_figure(const std::vector<Trace>& traces, const std::vector<std::string>& columns,
+                    const std::string& x_column, const std::string& title) {
+  if (traces.empty()) throw InputError("nothing to plot: no trace");
+  const std::vector<std::string> chosen =
+      columns.empty() ? default_columns(traces.front(), x_column) : columns;
+  if (chosen.empty()) throw InputError(traces.front().source + ": no numeric column to plot");
+  const bool overlay = traces.size() > 1;
+  Figure f;
+  for (const auto& group : unit_groups(chosen)) {
+    PlotPanel panel;
+    for (const auto& c : group) {
+      for (const auto& trace : traces) {
+        panel.series.push_back(series(trace, x_column, c, overlay ? c + " (" + trace.source + ")" : c));
+      }
+    }
+    panel.xlabel = axis_label({x_column});
+    panel.ylabel = axis_label(group);
+    if (x_column == "t") panel.markers = stage_markers(traces.front(), x_column);
+    f.panels.push_back(std::move(panel));
+  }
+  f.title = !title.empty() ? title : overlay ? std::string("traces") : traces.front().source;
+  if (f.panels.size() > 1) f.height = 320 * static_cast<int>(f.panels.size()) + 60;
+  return f;
+}
+
 Figure trace_figure(const Trace& trace, const std::vector<std::string>& columns,
                     const std::string& x_column, const std::string& title) {
-  if (columns.empty()) throw InputError("--columns: name at least one column to plot");
-  PlotPanel panel;
-  for (const auto& c : columns) panel.series.push_back(series(trace, x_column, c, c));
-  panel.xlabel = axis_label({x_column});
-  panel.ylabel = axis_label(columns);
-  if (x_column == "t") panel.markers = stage_markers(trace, x_column);
-  Figure f;
-  f.title = title.empty() ? trace.source : title;
-  f.panels.push_back(std::move(panel));
-  return f;
+  return trace_figure(std::vector<Trace>{trace}, columns, x_column, title);
 }
 
 namespace {
@@ -127,12 +180,17 @@ PlotSeries surface_outline(const scenario::SurfaceSpec& s, double y0, double y1)
   return out;
 }
 
+// Equal scales on x1 and x2, so that the path and the slot have their true shape; the tool
+// tip's path (p1, p2) is drawn under the wrist's, wide and light, so that it shows beside it
+// where the two differ (the tool spring's deflection) and under it where they coincide.
 Figure figure_11(const Trace& trace, const std::optional<scenario::SurfaceSpec>& surface) {
   PlotPanel panel;
-  panel.series.push_back(series(trace, "x1", "x2", "wrist (x1, x2)"));
   if (trace.index_of("p1") && trace.index_of("p2")) {
-    panel.series.push_back(series(trace, "p1", "p2", "tool tip (p1, p2)", "lines lw 1 dt 3"));
+    panel.series.push_back(
+        series(trace, "p1", "p2", "tool tip (p1, p2)", "lines lw 5 lc rgb \"#E69F00\""));
   }
+  panel.series.push_back(
+      series(trace, "x1", "x2", "wrist (x1, x2)", "lines lw 1.5 lc rgb \"#0072B2\""));
   const auto& x2 = numeric_column(trace, "x2");
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (double v : x2) {
@@ -144,11 +202,12 @@ Figure figure_11(const Trace& trace, const std::optional<scenario::SurfaceSpec>&
   }
   panel.xlabel = "x1 (m)";
   panel.ylabel = "x2 (m)";
+  panel.equal_aspect = true;
   Figure f;
-  f.title = "Fig. 11: path of the wrist in the plane";
+  f.title = "Fig. 11: path of the wrist and the tool tip in the plane";
   f.panels.push_back(std::move(panel));
   f.width = 900;
-  f.height = 700;
+  f.height = 500;
   return f;
 }
 
@@ -202,13 +261,15 @@ Figure bode_figure(const Trace& analysis, const std::vector<std::string>& stems,
     phase.series.push_back(series(analysis, "omega", stem + ".deg", stem));
   }
   mag.log_x = phase.log_x = true;
+  mag.key = KeyPlace::InsideCompact;
+  phase.key = KeyPlace::None;  // the same curves in the same colours as above
   mag.xlabel = phase.xlabel = "frequency omega (rad/s)";
   mag.ylabel = "magnitude (dB)";
   phase.ylabel = "phase (deg)";
   Figure f;
   f.title = title.empty() ? "Bode plot: " + analysis.source : title;
   f.panels = {std::move(mag), std::move(phase)};
-  f.width = 1000;
+  f.width = 900;
   f.height = 750;
   return f;
 }

@@ -21,8 +21,18 @@ std::string axis_label(const std::vector<std::string>& columns);
 // differs from the previous row, labelled with the new stage; the first stage too.
 std::vector<VerticalMarker> stage_markers(const Trace& trace, const std::string& x_column);
 
-// Columns of `trace` against `x_column`. Throws InputError naming an unknown column (with
-// "did you mean") or a text column.
+// The columns plotted when none are named: the positions x<i>, xm<i> and the forces F<i>,
+// Fm<i> the trace has (in two panels, by unit); else every numeric column but `x_column`.
+std::vector<std::string> default_columns(const Trace& trace, const std::string& x_column);
+
+// Columns of every trace in `traces` against `x_column`, one panel per unit (columns of
+// different units never share an axis; a column of unknown unit gets its own panel), the
+// panels stacked on one time axis. With several traces every column is drawn from each, and
+// the legend names the trace's file. `columns` empty: default_columns of the first trace.
+// Throws InputError naming the file and an unknown column (with "did you mean") or a text
+// column.
+Figure trace_figure(const std::vector<Trace>& traces, const std::vector<std::string>& columns,
+                    const std::string& x_column, const std::string& title);
 Figure trace_figure(const Trace& trace, const std::vector<std::string>& columns,
                     const std::string& x_column, const std::string& title);
 

@@ -11,8 +11,10 @@
 #include "analysis/analysis_report.h"
 #include "analysis/frequency_response.h"
 #include "cli/commands.h"
+#include "cli/common_options.h"
 #include "cli/exit_codes.h"
 #include "cli/guarded.h"
+#include "cli/inputs.h"
 #include "common/error.h"
 #include "io/scenario_loader.h"
 
@@ -28,6 +30,7 @@ struct AnalyzeCliOptions {
   int points = 400;
   bool no_sampled_response = false;
   bool no_edges = false;
+  CommonOptions common;
 };
 
 void write_csv(const analysis::AnalysisReport& report, const AnalyzeCliOptions& cli) {
@@ -47,13 +50,12 @@ void write_csv(const analysis::AnalysisReport& report, const AnalyzeCliOptions& 
 int run_analyze(const AnalyzeCliOptions& cli) {
   // Check the grid before the work, so that a bad option fails fast.
   if (!cli.csv.empty()) analysis::log_grid(cli.from, cli.to, cli.points);
-  const auto scenario =
-      io::load_scenario(cli.scenario, io::parse_parameter_assignments(cli.parameters));
+  const auto scenario = load_scenario_arg(cli.scenario, cli.parameters);
   analysis::AnalyzeOptions options;
   options.edges = !cli.no_edges;
   const auto report = analysis::analyze_scenario(scenario, options);
   if (!cli.csv.empty()) write_csv(report, cli);
-  if (cli.csv != "-") {
+  if (cli.csv != "-" && (cli.json || !cli.common.quiet)) {
     if (cli.json) {
       std::cout << analysis::report_to_json(report).dump(2) << '\n';
     } else {
@@ -82,9 +84,11 @@ void setup_analyze(CLI::App& app, int& exit_code) {
   CLI::App* sub =
       app.add_subcommand("analyze", "Closed loops, poles, bandwidth and sampled-data stability");
   sub->footer(kFooter);
-  sub->add_option("SCENARIO", cli->scenario, "Scenario file (JSON)")->required();
-  sub->add_option("--param", cli->parameters, "Override a scenario parameter; repeatable")
-      ->type_name("NAME=VALUE")
+  sub->add_option("SCENARIO", cli->scenario, "Scenario file (JSON; '-': standard input)")
+      ->required();
+  sub->add_option("--param", cli->parameters,
+                  "Override a scenario parameter (a number or an expression); repeatable")
+      ->type_name("NAME=EXPR")
       ->allow_extra_args(false);
   sub->add_flag("--json", cli->json, "Print the report as JSON");
   sub->add_option("--csv", cli->csv,
@@ -100,6 +104,7 @@ void setup_analyze(CLI::App& app, int& exit_code) {
                 "Leave the discrete (sampled-data) command responses out of the CSV");
   sub->add_flag("--no-edges", cli->no_edges,
                 "Skip the search for the smallest stable rate and largest stable stiffness");
+  add_common_options(sub, cli->common);
   sub->callback([cli, &exit_code]() { exit_code = guarded([&] { return run_analyze(*cli); }); });
 }
 

@@ -1,10 +1,13 @@
 // hic-sim check-duality: the duality principle (section III-C, algebra/duality.h) for every
 // stage and axis of a scenario, or for one environment/manipulator pair given on the command
 // line. The library decides; this file only gathers the pairs and prints.
+#include <cctype>
 #include <cmath>
+#include <cstring>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -15,8 +18,10 @@
 #include "algebra/polynomial.h"
 #include "analysis/sampled_data.h"
 #include "cli/commands.h"
+#include "cli/common_options.h"
 #include "cli/exit_codes.h"
 #include "cli/guarded.h"
+#include "cli/inputs.h"
 #include "common/error.h"
 #include "io/scenario_loader.h"
 
@@ -29,8 +34,11 @@ struct CheckDualityOptions {
   std::string environment;
   std::string manipulator;
   std::string mode;
-  std::vector<std::string> parameters;  // NAME=VALUE
+  std::vector<std::string> parameters;  // NAME=EXPR
   bool json = false;
+  double sample_rate = 0.0;  // Hz; > 0: the sampled-data check of the --env/--manipulator pair
+  double robot_mass = 1.0;   // kg, m_r behind the inner loop, for that check
+  CommonOptions common;
 };
 
 struct Check {
@@ -70,8 +78,7 @@ Check make_check(std::optional<std::string> stage, int axis, std::string environ
 }
 
 std::vector<Check> checks_of_scenario(const CheckDualityOptions& options) {
-  const auto scenario =
-      io::load_scenario(options.scenario, io::parse_parameter_assignments(options.parameters));
+  const auto scenario = load_scenario_arg(options.scenario, options.parameters);
   std::vector<Check> checks;
   for (const auto& stage : scenario.stages) {
     for (std::size_t i = 0; i < stage.axes.size(); ++i) {
@@ -104,18 +111,71 @@ Rational parse_option_impedance(const std::string& option, const std::string& te
   }
 }
 
+// The names an impedance or expression text reads: its identifiers.
+std::set<std::string> identifiers(const std::string& text) {
+  std::set<std::string> out;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (std::isalpha(c) || c == '_') {
+      std::size_t j = i;
+      while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_')) ++j;
+      out.insert(text.substr(i, j - i));
+      i = j;
+    } else {
+      i += std::isdigit(c) ? std::strspn(text.c_str() + i, "0123456789.eE+-") : 1;
+    }
+  }
+  return out;
+}
+
+// Every --param must be read by --env or --manipulator (directly or through another --param),
+// as a scenario's overrides must name its parameters: a misspelt name is an error, not a no-op.
+void reject_unused(const std::vector<ParamAssignment>& params, const CheckDualityOptions& options) {
+  std::set<std::string> used = identifiers(options.environment);
+  used.merge(identifiers(options.manipulator));
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (const auto& p : params) {
+      if (!used.contains(p.name)) continue;
+      for (const auto& name : identifiers(p.text)) grew = used.insert(name).second || grew;
+    }
+  }
+  for (const auto& p : params) {
+    if (!used.contains(p.name)) {
+      throw InputError("--param '" + p.name + "=" + p.text + "': neither --env nor --manipulator "
+                       "uses '" + p.name + "'");
+    }
+  }
+}
+
 std::vector<Check> checks_of_options(const CheckDualityOptions& options) {
   if (options.environment.empty() || options.manipulator.empty() || options.mode.empty()) {
     throw InputError(
         "give a SCENARIO file, or all of --env, --manipulator and --mode (see --help)");
   }
-  const auto parameters = io::parse_parameter_assignments(options.parameters);
+  const auto assignments = parse_params(options.parameters);
+  reject_unused(assignments, options);
+  const auto parameters = evaluate_params(assignments);
   // One statement each: the errors come in the order of the options.
   Rational environment = parse_option_impedance("--env", options.environment, parameters);
   Rational manipulator = parse_option_impedance("--manipulator", options.manipulator, parameters);
   const ControlMode mode = parse_control_mode(options.mode);
-  return {make_check(std::nullopt, 1, options.environment, std::move(environment),
-                     options.manipulator, std::move(manipulator), mode)};
+  Check check = make_check(std::nullopt, 1, options.environment, environment, options.manipulator,
+                           manipulator, mode);
+  if (options.sample_rate > 0.0 && check.result.realizable) {
+    analysis::SampledPort port;
+    port.robot_mass = options.robot_mass;
+    port.Ze = environment;
+    port.Zm = manipulator;
+    port.zm_text = options.manipulator;
+    port.mode = mode;
+    port.sample_rate = options.sample_rate;
+    check.sampled = analysis::sampled_data_stability(port);
+    if (!check.sampled->ok()) {
+      check.reason += (check.reason.empty() ? "" : "; ") + check.sampled->message;
+    }
+  }
+  return {check};
 }
 
 nlohmann::json to_json(const std::vector<Check>& checks, bool ok) {
@@ -215,12 +275,15 @@ int run_check_duality(const CheckDualityOptions& options) {
       (!options.environment.empty() || !options.manipulator.empty() || !options.mode.empty())) {
     throw InputError("give either a SCENARIO file or --env/--manipulator/--mode, not both");
   }
+  if (from_file && options.sample_rate > 0.0) {
+    throw InputError("--sample-rate is for --env/--manipulator; a SCENARIO has its own rate");
+  }
   const auto checks = from_file ? checks_of_scenario(options) : checks_of_options(options);
   bool ok = true;
   for (const auto& c : checks) ok = ok && c.ok();
   if (options.json) {
     std::cout << to_json(checks, ok).dump(2) << '\n';
-  } else {
+  } else if (!options.common.quiet) {
     if (from_file) std::cout << options.scenario << '\n';
     print_table(checks, ok, std::cout);
   }
@@ -241,6 +304,8 @@ Examples:
   hic-sim check-duality scenarios/peg_in_hole.json --param Bf=300 --json
   hic-sim check-duality --env "Be + Ke/s" --manipulator "M*s + B" --mode force \
       --param Be=20 --param Ke=2000 --param M=1 --param B=40
+  hic-sim check-duality --env "Be + Ke/s" --manipulator "M*s + B" --mode force \
+      --param Be=20 --param Ke=2000 --param M=1 --param B=50 --sample-rate 1000
 
 Exit status: 0 every check passes, 1 a design check fails, 2 unreadable or invalid input.)";
 
@@ -261,10 +326,23 @@ void setup_check_duality(CLI::App& app, int& exit_code) {
   sub->add_option("--mode", options->mode, "Control mode of the axis: position or force")
       ->type_name("position|force");
   sub->add_option("--param", options->parameters,
-                  "Parameter value; with a SCENARIO it overrides the file's; repeatable")
-      ->type_name("NAME=VALUE")
+                  "Parameter (a number or an expression); with a SCENARIO it overrides the "
+                  "file's, else --env or --manipulator must use it; repeatable")
+      ->type_name("NAME=EXPR")
       ->allow_extra_args(false);
   sub->add_flag("--json", options->json, "Print the checks as JSON");
+  CLI::Option* rate =
+      sub->add_option("--sample-rate", options->sample_rate,
+                      "With --env/--manipulator: also check sampled-data stability at this "
+                      "controller rate (Hz), Zrem realised by Tustin as run does")
+          ->check(CLI::PositiveNumber)
+          ->type_name("HZ");
+  sub->add_option("--robot-mass", options->robot_mass,
+                  "With --sample-rate: the robot mass m_r behind the inner loop (kg)")
+      ->check(CLI::PositiveNumber)
+      ->needs(rate)
+      ->capture_default_str();
+  add_common_options(sub, options->common);
   sub->callback([options, &exit_code]() {
     exit_code = guarded([&] { return run_check_duality(*options); });
   });

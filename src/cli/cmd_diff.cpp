@@ -9,8 +9,10 @@
 #include "analysis/diff_report_format.h"
 #include "analysis/trace_diff.h"
 #include "cli/commands.h"
+#include "cli/common_options.h"
 #include "cli/exit_codes.h"
 #include "cli/guarded.h"
+#include "cli/inputs.h"
 #include "common/error.h"
 #include "io/trace_reader.h"
 
@@ -27,6 +29,7 @@ struct DiffCliOptions {
   bool interpolate = false;
   std::vector<std::string> ignore;
   bool json = false;
+  CommonOptions common;
 };
 
 double parse_tolerance_number(std::string_view text, const std::string& spec, const char* what) {
@@ -71,12 +74,15 @@ DiffOptions library_options(const DiffCliOptions& cli) {
 
 int run_diff(const DiffCliOptions& cli) {
   const DiffOptions options = library_options(cli);
-  const Trace expected = read_trace(cli.expected);
-  const Trace actual = read_trace(cli.actual);
+  const Trace expected = read_trace_arg(cli.expected);
+  const Trace actual = read_trace_arg(cli.actual);
+  verbose_note(cli.common, "comparing " + std::to_string(actual.rows()) + " rows of " +
+                               actual.source + " with " + std::to_string(expected.rows()) +
+                               " rows of " + expected.source);
   const DiffReport report = diff_traces(expected, actual, options);
   if (cli.json) {
     std::cout << diff_report_json(report).dump(2) << '\n';
-  } else {
+  } else if (!cli.common.quiet) {
     std::cout << format_diff_table(report);
   }
   return report.same() ? kExitOk : kExitFailed;
@@ -90,6 +96,7 @@ Examples:
   hic-sim diff golden/peg.csv out/peg.csv
   hic-sim diff golden/peg.csv out/peg.csv --rtol 1e-4 --tol F1=1e-3 --tol x1=1e-9,1e-5
   hic-sim diff coarse.csv fine.csv --interpolate --ignore xm1 --json
+  hic-sim run fig5.json -o - | hic-sim diff -q golden/fig5.csv -    # '-': standard input
 
 Exit status: 0 same within tolerance, 1 different, 2 unreadable input or bad option.)";
 
@@ -99,9 +106,9 @@ void setup_diff(CLI::App& app, int& exit_code) {
   auto cli = std::make_shared<DiffCliOptions>();
   CLI::App* sub = app.add_subcommand("diff", "Compare two traces inside a tolerance tube");
   sub->footer(kFooter);
-  sub->add_option("EXPECTED", cli->expected, "Baseline trace (CSV written by hic-sim run)")
+  sub->add_option("EXPECTED", cli->expected, "Baseline trace (CSV written by hic-sim run; '-': stdin)")
       ->required();
-  sub->add_option("ACTUAL", cli->actual, "Trace to check against the baseline")->required();
+  sub->add_option("ACTUAL", cli->actual, "Trace to check against the baseline ('-': stdin)")->required();
   sub->add_option("--atol", cli->atol, "Absolute tolerance, in each column's unit")
       ->capture_default_str();
   sub->add_option("--rtol", cli->rtol, "Tolerance as a fraction of the expected column's range")
@@ -115,6 +122,7 @@ void setup_diff(CLI::App& app, int& exit_code) {
       ->type_name("COL")
       ->allow_extra_args(false);
   sub->add_flag("--json", cli->json, "Print the report as JSON");
+  add_common_options(sub, cli->common);
   sub->callback([cli, &exit_code]() { exit_code = guarded([&] { return run_diff(*cli); }); });
 }
 

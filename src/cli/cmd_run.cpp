@@ -1,14 +1,17 @@
-// hic-sim run [SCENARIO.json] [-o FILE] [--every N] [--param NAME=VALUE]... [--json]
+// hic-sim run [SCENARIO.json|-] [-o FILE|-] [--every N] [--param NAME=EXPR]... [--json]
+//             [--summary FILE|-] [-q|-v]
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
 
 #include "cli/commands.h"
+#include "cli/common_options.h"
 #include "cli/exit_codes.h"
 #include "cli/guarded.h"
-#include "io/builtin_scenarios.h"
+#include "cli/inputs.h"
+#include "common/error.h"
 #include "io/run_report.h"
-#include "io/scenario_loader.h"
 #include "io/trace_writer.h"
 #include "engine/simulation.h"
 
@@ -16,13 +19,43 @@ namespace hic::cli {
 namespace {
 
 struct RunOptions {
-  std::string scenario;  // empty: the built-in default (peg-in-the-hole)
+  std::string scenario;  // empty: the built-in default (peg-in-the-hole); "-": stdin
   std::string output;    // empty: <scenario name>.csv; "-": stdout
   bool no_trace = false;
   int every = 0;  // 0: the scenario's output.every
   std::vector<std::string> params;
   bool json = false;
+  std::string summary;  // empty: stdout (stderr when the trace is on stdout); "-": stdout
+  CommonOptions common;
 };
+
+// The summary is a result: on stdout, unless the trace takes stdout (-o -); then on stderr,
+// or in the file --summary names.
+void write_summary(const RunOptions& o, const sim::RunSummary& summary,
+                   const io::RunContext& context) {
+  const bool trace_on_stdout = o.output == "-" && !o.no_trace;
+  if (o.summary == "-" && trace_on_stdout) {
+    throw InputError("--summary -: standard output already carries the trace (-o -)");
+  }
+  if (o.common.quiet && !o.json && o.summary.empty()) return;
+  std::ofstream file;
+  if (!o.summary.empty() && o.summary != "-") {
+    file.open(o.summary);
+    if (!file) throw IoError("cannot write the summary to '" + o.summary + "'");
+  }
+  std::ostream& out = file.is_open() ? file
+                      : (trace_on_stdout && o.summary.empty()) ? std::cerr
+                                                                : std::cout;
+  if (o.json) {
+    out << io::run_report_json(summary, context).dump(2) << '\n';
+  } else {
+    io::print_run_report(out, summary, context);
+  }
+  if (file.is_open()) {
+    file.close();
+    if (!file) throw IoError("cannot write the summary to '" + o.summary + "'");
+  }
+}
 
 class WriterSink final : public sim::TraceSink {
  public:
@@ -36,10 +69,14 @@ class WriterSink final : public sim::TraceSink {
 };
 
 int run_scenario(const RunOptions& o) {
-  const scenario::ParameterMap overrides = io::parse_parameter_assignments(o.params);
-  const scenario::Scenario s = o.scenario.empty() ? io::load_default_scenario(overrides)
-                                                  : io::load_scenario(o.scenario, overrides);
+  const scenario::Scenario s = load_scenario_arg(o.scenario, o.params);
   sim::Simulation simulation(s);
+  for (const auto& [name, value] : s.parameters) {
+    verbose_note(o.common, "parameter " + name + " = " + std::to_string(value));
+  }
+  verbose_note(o.common, "running '" + s.name + "' (" + s.file + ") for " +
+                             std::to_string(s.duration) + " s at " +
+                             std::to_string(s.controller.sample_rate) + " Hz");
 
   io::RunContext context{s.name, s.file, "", true};
   std::optional<io::TraceWriter> writer;
@@ -59,13 +96,7 @@ int run_scenario(const RunOptions& o) {
     context.trace_path = writer->final_path();
     context.trace_complete = summary.outcome.ok();
   }
-  // With the trace on stdout the report goes to stderr, so the two never mix.
-  std::ostream& out = o.output == "-" ? std::cerr : std::cout;
-  if (o.json) {
-    out << io::run_report_json(summary, context).dump(2) << '\n';
-  } else {
-    io::print_run_report(out, summary, context);
-  }
+  write_summary(o, summary, context);
   if (!summary.outcome.ok()) {
     std::cerr << "hic-sim: run failed: " << sim::to_string(summary.outcome.status)
               << " at t = " << summary.outcome.time << " s in stage '" << summary.outcome.stage
@@ -81,19 +112,37 @@ void setup_run(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* sub = app.add_subcommand(
       "run", "Simulate a scenario (the built-in peg-in-the-hole task when none is given)");
-  sub->add_option("scenario", options->scenario, "Scenario file (JSON)");
+  sub->add_option("scenario", options->scenario,
+                  "Scenario file (JSON; '-' for stdin; none: the built-in task)");
   sub->add_option("-o,--output", options->output,
                   "Trace file (CSV; default <scenario name>.csv; '-' for stdout)");
   sub->add_flag("--no-trace", options->no_trace, "Write no trace (summary only)");
   sub->add_option("--every", options->every, "Write one trace row every N controller samples")
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--param", options->params, "Override a scenario parameter: NAME=VALUE");
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            int n = 0;
+            return CLI::detail::lexical_cast(text, n) && n >= 1
+                       ? std::string()
+                       : "--every " + text + ": must be >= 1 (an integer count of samples)";
+          },
+          "N>=1"));
+  sub->add_option("--param", options->params,
+                  "Override a scenario parameter: NAME=EXPR (a number or an expression over "
+                  "the file's parameters); repeatable")
+      ->type_name("NAME=EXPR")
+      ->allow_extra_args(false);
   sub->add_flag("--json", options->json, "Print the summary as JSON");
+  sub->add_option("--summary", options->summary,
+                  "Write the summary to FILE ('-': stdout); default stdout, or stderr when the "
+                  "trace is on stdout (-o -)")
+      ->type_name("FILE");
+  add_common_options(sub, options->common);
   sub->footer(
       "Examples:\n"
       "  hic-sim run scenarios/fig5_resistive_position.json -o fig5.csv\n"
       "  hic-sim run scenarios/fig6_capacitive_notch.json --param w=40 --json -o -\n"
       "  hic-sim run            # the built-in peg-in-the-hole task\n"
+      "  hic-sim run - -o - < fig5.json > fig5.csv   # stdin to stdout; summary on stderr\n"
       "Exit status: 0 completed, 1 the run failed (timeout, divergence, solver),\n"
       "2 invalid scenario or option, 3 the trace could not be written.\n"
       "A failed run keeps its trace as FILE.incomplete.");

@@ -9,5 +9,6 @@ target_sources(hic_engine PRIVATE
   guard.cpp
   outcome.cpp
   simulation.cpp
+  stage_metrics.cpp
   stage_machine.cpp
 )

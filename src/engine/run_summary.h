@@ -7,6 +7,7 @@
 #include "control/joint_summary.h"
 #include "engine/outcome.h"
 #include "engine/solver_stats.h"
+#include "engine/stage_metrics.h"
 
 namespace hic::sim {
 
@@ -34,6 +35,7 @@ struct RunSummary {
   std::vector<StageEntry> stages;
   std::vector<ModeEvent> mode_events;
   std::vector<AxisFinal> axes;  // HIC only
+  std::vector<StageMetrics> stage_metrics;  // HIC only: per stage entry and axis
   // Joint-space controllers (VSMFC, computed torque): "vsmfc" / "computed_torque", and the
   // tracking error and chattering per joint. "hic" and empty for the HIC controller.
   std::string controller = "hic";

@@ -104,8 +104,26 @@ struct Simulation::RunState {
   }
 };
 
+namespace {
+
+// The design layer (Zrem realisation, environment split, multisine) knows the JSON pointer of
+// what it rejects but not the file: its errors are placed in the scenario's file here, so that
+// they read FILE: POINTER: message like the loader's.
+std::unique_ptr<Simulation::RunState> build_run_state(const scenario::Scenario& s) {
+  try {
+    return std::make_unique<Simulation::RunState>(s);
+  } catch (const InputError& e) {
+    if (!e.where().file.empty()) throw;
+    Location where = e.where();
+    where.file = s.file;
+    throw InputError(e.message(), where);
+  }
+}
+
+}  // namespace
+
 Simulation::Simulation(std::shared_ptr<const scenario::Scenario> scenario)
-    : scenario_(std::move(scenario)), fresh_(std::make_unique<RunState>(*scenario_)) {
+    : scenario_(std::move(scenario)), fresh_(build_run_state(*scenario_)) {
   for (int i = 1; i <= fresh_->plant->axes(); ++i) {
     for (const char* base : {"x", "v", "a", "xm", "vm", "F", "Fm"}) {
       columns_.push_back(base + std::to_string(i));
@@ -139,6 +157,8 @@ struct Loop {
   std::size_t plant_extras = plant.extra_columns().size();
   std::vector<double> breakpoints{};
   std::size_t next_break = 0;
+  StageMetricsAccumulator metrics{n};
+  std::vector<AxisSample> metric_samples = std::vector<AxisSample>(n);
 
   bool diverged(double t, const double* y) {
     const double bound = plant.divergence_bound();
@@ -225,6 +245,14 @@ struct Loop {
     }
   }
 
+  void record_metrics(double t) {
+    for (int i = 0; i < n; ++i) {
+      metric_samples[i] = {machine.mode(i), sensors.x[i], commands[i].xm, sensors.F[i],
+                           commands[i].Fm};
+    }
+    metrics.sample(t, summary.stages.size() - 1, machine.stage_name(), metric_samples.data());
+  }
+
   // One controller sample at t = k T: measure, step the stage machine, control, write.
   // Returns false when the run ends here (summary.outcome says why).
   bool sample(long k, double t, long last) {
@@ -243,6 +271,7 @@ struct Loop {
       }
     }
     control(t, y);
+    if (!state.joint) record_metrics(t);
     const bool stop = event == StageMachine::Event::Ended ||
                       event == StageMachine::Event::TimedOut || k == last;
     if (k % every == 0 || stop) write_row(t, y);
@@ -295,6 +324,7 @@ struct Loop {
       f.force_error = f.F - f.Fm;
       summary.axes.push_back(f);
     }
+    if (!state.joint) summary.stage_metrics = metrics.results();
     summary.plant_values = plant.final_values(solver.state());
     summary.warnings = plant.warnings();
     if (state.joint) {
@@ -317,7 +347,7 @@ Outcome failure(Outcome::Status status, const std::string& what, const Integrato
 RunSummary Simulation::run(TraceSink* sink, int every) {
   const auto wall_start = std::chrono::steady_clock::now();
   const scenario::Scenario& s = *scenario_;
-  std::unique_ptr<RunState> state = fresh_ ? std::move(fresh_) : std::make_unique<RunState>(s);
+  std::unique_ptr<RunState> state = fresh_ ? std::move(fresh_) : build_run_state(s);
   ControlledPlant& plant = *state->plant;
   RunSummary summary;
 

@@ -59,6 +59,49 @@ void print_joint(std::ostream& out, const sim::JointSummary& j, std::size_t i) {
   out << '\n';
 }
 
+const char* mode_name(ControlMode mode) {
+  return mode == ControlMode::Position ? "position" : "force";
+}
+
+// Stage metrics (engine/stage_metrics.h): per stage entry and axis.
+nlohmann::json stage_metrics_json(const sim::StageMetrics& m) {
+  nlohmann::json axes = nlohmann::json::array();
+  for (std::size_t i = 0; i < m.axes.size(); ++i) {
+    const auto& a = m.axes[i];
+    axes.push_back({{"axis", static_cast<int>(i) + 1},
+                    {"mode", mode_name(a.mode)},
+                    {"rms_position_error", number(a.rms_position_error)},
+                    {"rms_force_error", number(a.rms_force_error)},
+                    {"peak_force", number(a.peak_force)},
+                    {"overshoot", number(a.overshoot)},
+                    {"overshoot_percent", number(a.overshoot_percent)},
+                    {"settling_time", number(a.settling_time)}});
+  }
+  return {{"stage", m.stage},     {"entered", m.entered}, {"left", m.left},
+          {"samples", m.samples}, {"axes", axes}};
+}
+
+void print_stage_metrics(std::ostream& out, const sim::StageMetrics& m) {
+  out << "metrics   stage '" << m.stage << "' " << fixed(m.entered) << " to " << fixed(m.left)
+      << " s (2 % settling, overshoot of the step from entry to the last command):\n";
+  for (std::size_t i = 0; i < m.axes.size(); ++i) {
+    const auto& a = m.axes[i];
+    const bool position = a.mode == ControlMode::Position;
+    const char* unit = position ? " m" : " N";
+    out << "            axis " << i + 1 << " " << mode_name(a.mode) << ": RMS "
+        << (position ? "x - xm " + fixed(a.rms_position_error) : "F - Fm " + fixed(a.rms_force_error))
+        << unit << ", peak |F| " << fixed(a.peak_force) << " N";
+    if (!std::isfinite(a.overshoot)) {
+      out << ", no step\n";
+      continue;
+    }
+    out << ", overshoot " << fixed(a.overshoot) << unit << " (" << fixed(a.overshoot_percent, 3)
+        << " %), settled "
+        << (std::isfinite(a.settling_time) ? "after " + fixed(a.settling_time) + " s" : "never")
+        << '\n';
+  }
+}
+
 }  // namespace
 
 nlohmann::json run_report_json(const sim::RunSummary& s, const RunContext& c) {
@@ -78,6 +121,8 @@ nlohmann::json run_report_json(const sim::RunSummary& s, const RunContext& c) {
   for (std::size_t i = 0; i < s.axes.size(); ++i) {
     j["axes"].push_back(axis_json(s.axes[i], static_cast<int>(i) + 1));
   }
+  j["stage_metrics"] = nlohmann::json::array();
+  for (const auto& m : s.stage_metrics) j["stage_metrics"].push_back(stage_metrics_json(m));
   j["controller"] = s.controller;
   if (!s.joints.empty()) {
     j["joints"] = nlohmann::json::array();
@@ -122,6 +167,7 @@ void print_run_report(std::ostream& out, const sim::RunSummary& s, const RunCont
       out << "F - Fm = " << fixed(a.force_error) << " N\n";
     }
   }
+  for (const auto& m : s.stage_metrics) print_stage_metrics(out, m);
   if (!s.joints.empty()) out << "control   " << s.controller << '\n';
   for (std::size_t i = 0; i < s.joints.size(); ++i) print_joint(out, s.joints[i], i);
   for (const auto& [name, value] : s.plant_values)

@@ -74,7 +74,7 @@ SurfaceSpec read_surface(const JsonReader& reader, const nlohmann::json& value,
                                                     " m must be greater than hole_x2_low " +
                                                     format_number(s.hole_x2_low) + " m");
   }
-  s.depth = object.number("depth", NumberRule::NonNegative);
+  s.depth = object.number("depth", NumberRule::Positive);
   s.stiffness = object.number("stiffness", NumberRule::Positive);
   s.damping = object.number_or("damping", 0.0, NumberRule::NonNegative);
   s.mu = object.number_or("mu", 0.0, NumberRule::NonNegative);

@@ -49,7 +49,55 @@ TEST(Plot, ScriptCarriesTheDataAndTheStageBoundaries) {
   const auto end = script.find("EOD\n", start + 12);
   EXPECT_EQ(std::count(script.begin() + start, script.begin() + end, '\n'), 101);
   EXPECT_NE(gnuplot_script(f, "out.PNG").find("pngcairo"), std::string::npos);
-  EXPECT_THROW(gnuplot_script(f, "out.pdf"), InputError);
+  EXPECT_NE(gnuplot_script(f, "out.pdf").find("set terminal pdfcairo size 9in,6in"),
+            std::string::npos);
+  EXPECT_THROW(gnuplot_script(f, "out.jpg"), InputError);
+  // A constant command at the top of the data stays visible: 5 % above and below autoscale.
+  EXPECT_NE(script.find("set offsets 0, 0, graph 0.05, graph 0.05"), std::string::npos);
+}
+
+TEST(Plot, MixedUnitsGoInSeparatePanelsAlignedOnTime) {
+  const Figure f = trace_figure(sample_trace(20), {"x1", "F1", "xm1"}, "t", "");
+  ASSERT_EQ(f.panels.size(), 2u);
+  EXPECT_EQ(f.panels[0].ylabel, "position x1, xm1 (m)");
+  EXPECT_EQ(f.panels[1].ylabel, "force F1 (N)");
+  const std::string script = gnuplot_script(f, "out.svg");
+  EXPECT_NE(script.find("set lmargin at screen 0.1\nset rmargin at screen 0.78"),
+            std::string::npos);
+}
+
+TEST(Plot, DefaultColumnsArePositionsAndForces) {
+  EXPECT_EQ(default_columns(sample_trace(5), "t"), (std::vector<std::string>{"x1", "xm1", "F1"}));
+  const Figure f = trace_figure(sample_trace(5), {}, "t", "");
+  ASSERT_EQ(f.panels.size(), 2u);
+  EXPECT_EQ(f.panels[1].series.at(0).label, "F1");
+}
+
+TEST(Plot, OverlaidTracesAreNamedInTheLegend) {
+  Trace a = sample_trace(5), b = sample_trace(8);
+  b.source = "other.csv";
+  const Figure f = trace_figure(std::vector<Trace>{a, b}, {"F1"}, "t", "");
+  ASSERT_EQ(f.panels.size(), 1u);
+  ASSERT_EQ(f.panels[0].series.size(), 2u);
+  EXPECT_EQ(f.panels[0].series[0].label, "F1 (sample.csv)");
+  EXPECT_EQ(f.panels[0].series[1].label, "F1 (other.csv)");
+  EXPECT_EQ(f.panels[0].series[1].x.size(), 8u);
+}
+
+TEST(Plot, AxisRanges) {
+  const AxisRange r = parse_axis_range("--xrange", "0:2.5");
+  EXPECT_EQ(r.low, 0.0);
+  EXPECT_EQ(r.high, 2.5);
+  EXPECT_FALSE(parse_axis_range("--yrange", ":3").low);
+  EXPECT_THROW(parse_axis_range("--xrange", "3:1"), InputError);
+  EXPECT_THROW(parse_axis_range("--xrange", "3"), InputError);
+  EXPECT_THROW(parse_axis_range("--xrange", "a:1"), InputError);
+  Figure f = trace_figure(sample_trace(5), {"x1"}, "t", "");
+  f.panels[0].yrange = r;
+  f.panels[0].log_y = true;
+  const std::string script = gnuplot_script(f, "out.svg");
+  EXPECT_NE(script.find("set yrange [0:2.5]"), std::string::npos);
+  EXPECT_NE(script.find("set logscale y"), std::string::npos);
 }
 
 TEST(Plot, UnknownColumnSuggestsTheNearest) {

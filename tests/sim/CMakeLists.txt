@@ -13,3 +13,6 @@ hic_add_gtest(NAME test_sim
     test_peg_in_hole.cpp
     test_port_closed_forms.cpp
   LIBS hic_engine hic_io)
+
+# The per-stage metrics accumulator, on its own (hand-computed values).
+hic_add_gtest(NAME test_stage_metrics SOURCES test_stage_metrics.cpp LIBS hic_engine)

@@ -35,6 +35,45 @@ expect_in "$WORK/err" "missing.json: cannot open the file"
 expect_exit 2 "$WORK"
 expect_exit 2  # no file: usage error
 
+# Issue 11 item 3: what `run` refuses, `validate` refuses, and both name FILE: POINTER: (the
+# checks made only when the simulation is built: Zm realisation, Ze split, velocity commands).
+for f in "$SRC"/tests/cli/validate/unrunnable/*.json; do
+  pointer=$("$PY" -c "import json,sys; print(json.load(open(sys.argv[1]))['pointer'])" "${f%.json}.expect")
+  message=$("$PY" -c "import json,sys; print(json.load(open(sys.argv[1]))['message'])" "${f%.json}.expect")
+  expect_exit 2 "$f"
+  expect_in "$WORK/err" "hic-sim: error: $f: $pointer: "
+  expect_in "$WORK/err" "$message"
+  "$HIC_SIM" run --no-trace "$f" >/dev/null 2>"$WORK/run_err"
+  rc=$?
+  [ "$rc" -eq 2 ] || fail "run $f exited $rc, expected 2"
+  cmp -s "$WORK/err" "$WORK/run_err" || fail "run and validate differ on $f: $(cat "$WORK/run_err")"
+done
+
+# --json: one report on stdout, the error in it with its place; errors still on stderr.
+expect_exit 2 --json "$SRC/scenarios/fig2_inertial.json" "$SRC/tests/cli/validate/unrunnable/zm_without_mass.json"
+"$PY" - "$WORK/out" <<'PYEOF' || fail "validate --json report: $(cat "$WORK/out")"
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["ok"] is False, r
+assert [f["ok"] for f in r["files"]] == [True, False], r
+e = r["files"][1]["error"]
+assert e["pointer"] == "/stages/0/axes/0/impedance" and "cannot be realised" in e["message"], e
+assert r["files"][0]["error"] is None
+PYEOF
+expect_in "$WORK/err" "cannot be realised"
+
+# '-' is standard input; -q prints nothing for a valid file.
+"$HIC_SIM" validate - <"$SRC/scenarios/fig2_inertial.json" >"$WORK/out" 2>"$WORK/err" || fail "validate -"
+expect_in "$WORK/out" "ok -"
+"$HIC_SIM" validate - <"$SRC/tests/cli/validate/unrunnable/zm_improper.json" >"$WORK/out" 2>"$WORK/err"
+expect_in "$WORK/err" "hic-sim: error: <stdin>: /stages/0/axes/0/impedance: "
+expect_exit 0 -q "$SRC/scenarios/fig2_inertial.json"
+[ -s "$WORK/out" ] && fail "validate -q printed: $(cat "$WORK/out")"
+expect_exit 0 -v "$SRC/scenarios/fig2_inertial.json"
+expect_in "$WORK/err" "building the simulation"
+expect_exit 0 --version
+expect_in "$WORK/out" "hic-sim "
+
 expect_exit 0 --help
 expect_in "$WORK/out" "Examples:"
 
