@@ -12,5 +12,6 @@ target_sources(hic_engine PRIVATE
   guard.cpp
   outcome.cpp
   simulation.cpp
+  stage_metrics.cpp
   stage_machine.cpp
 )

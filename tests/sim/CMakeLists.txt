@@ -23,3 +23,6 @@ hic_add_gtest(NAME test_integrators
     test_erk_events.cpp
     test_scheme_agreement.cpp
   LIBS hic_engine hic_io)
+
+# The per-stage metrics accumulator, on its own (hand-computed values).
+hic_add_gtest(NAME test_stage_metrics SOURCES test_stage_metrics.cpp LIBS hic_engine)
