@@ -1,8 +1,10 @@
 // Error messages and columns of the expression compiler (Expression and check_expression).
 #include <gtest/gtest.h>
+#include <muParserError.h>
 
 #include "common/error.h"
 #include "expr/expression.h"
+#include "expr/parse_error.h"
 #include "expr/symbol_table.h"
 
 namespace hic::expr {
@@ -127,8 +129,13 @@ TEST(ExpressionErrors, PlacedInsideAScenarioFile) {
 // Issue 14, classes 2 and 9: muparser's limits (muParserDef.h, 2.3.3: 100 characters per
 // name, 20,000 per expression) are InputErrors that state them; none escapes as mu::ParserError.
 TEST(ExpressionErrors, MuparserLimitsAreStatedCorrectly) {
-  const Failure name = failure_of(std::string(kMaxNameLength + 1, 'a') + " + 1", kNames);
-  EXPECT_EQ(name.message, "a name is longer than 100 characters");
+  // muparser raises ecIDENTIFIER_TOO_LONG only when a variable is defined (SymbolTable::define
+  // refuses such a name first); in the text, a long name is an unknown one.
+  const std::string long_name(kMaxNameLength + 1, 'a');
+  EXPECT_EQ(failure_of(long_name + " + 1", kNames).message, "unknown name '" + long_name + "'");
+  EXPECT_EQ(translate_parse_error(mu::ParserError(mu::ecIDENTIFIER_TOO_LONG, long_name), "", {})
+                .message(),
+            "a name is longer than 100 characters");
   std::string long_text = "1";
   while (long_text.size() <= 20'000) long_text += "+1";
   const Failure text = failure_of(long_text, kNames);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "common/error.h"
+#include "expr/symbol_table.h"
 #include "io/input_limits.h"
 #include "io/json_document.h"
 #include "io/scenario_loader.h"
@@ -118,7 +119,7 @@ TEST(InputLimits, IntegersOutsideTheirRangeAreRefusedNotTruncated) {
   doc["output"]["every"] = kMaxOutputEvery;
   EXPECT_EQ(parse_scenario(doc, "doc.json", {}).output.every, kMaxOutputEvery);
 
-  for (const auto components :
+  for (const auto& components :
        {json(4294967299), json(2147483648), json(kMaxNoiseComponents + 1)}) {
     doc = port_scenario();
     doc["stages"][0]["axes"][0]["command"] = {{"F",
