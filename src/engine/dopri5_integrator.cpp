@@ -225,12 +225,13 @@ Dopri5Integrator::Reached Dopri5Integrator::advance(double t_stop) {
     ++totals_.steps;
     if (options_.fixed_step <= 0) {
       const double factor = err > 0 ? kSafety * std::pow(err, -0.2) : 1e300;
-      if (h < h_) {
-        // A step shortened to reach the stop says only whether the proposal is too long.
-        h_ = std::min(h_, h * std::max(kMinFactor, factor));
-      } else {
+      if (h >= h_) {
         h_ = h * std::clamp(factor, kMinFactor, kMaxFactor);
-      }
+      } else if (h >= 0.1 * h_) {
+        // A step shortened to reach the stop: its error still predicts the step that
+        // meets the tolerance, but growth stays within 5x of the proposal.
+        h_ = std::min(h * std::max(kMinFactor, factor), kMaxFactor * h_);
+      }  // a sliver (< h_/10) before a stop or breakpoint says nothing reliable: keep h_
     }
     double theta = 1.0;
     if (root_count_ > 0 && locate_root(h, theta)) {

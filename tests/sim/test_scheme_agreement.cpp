@@ -38,6 +38,14 @@ SimRun run_method(const std::string& name, const std::string& method, double rto
   return run_json(document);
 }
 
+// The arm's contact face and limit flags are discrete: where a contact grazes (the tool
+// touching the far wall for tens of microseconds next to a sample instant) which side of the
+// sample the event falls on is ill-conditioned. Measured on the peg: CVODE at the shipped
+// rtol 1e-7 differs from its rtol 1e-10 run in 2 of 3775 rows, DOPRI5 and ARKODE in 1.
+bool is_discrete(const std::string& column) {
+  return column == "contact" || column == "limits";
+}
+
 bool is_force(const std::string& column) {
   return column.rfind("F", 0) == 0;  // F1, F2, Fm1, Fm2
 }
@@ -50,8 +58,18 @@ void expect_within_contract(const SimRun& actual, const SimRun& reference,
   for (std::size_t r = 0; r < actual.trace->rows(); ++r) {
     ASSERT_EQ(actual.trace->stage(r), reference.trace->stage(r)) << "row " << r;
   }
+  ASSERT_EQ(actual.summary.mode_events.size(), reference.summary.mode_events.size());
+  for (std::size_t i = 0; i < actual.summary.mode_events.size(); ++i) {
+    EXPECT_EQ(actual.summary.mode_events[i].mode, reference.summary.mode_events[i].mode) << i;
+  }
   for (const std::string& column : columns) {
     const auto a = actual.trace->series(column), b = reference.trace->series(column);
+    if (is_discrete(column)) {
+      std::size_t differing = 0;
+      for (std::size_t r = 0; r < b.size(); ++r) differing += a[r] != b[r] ? 1 : 0;
+      EXPECT_LE(differing, 1 + b.size() / 1000) << column;
+      continue;
+    }
     double lo = INFINITY, hi = -INFINITY, worst = 0.0;
     for (std::size_t r = 0; r < b.size(); ++r) {
       if (std::isnan(a[r]) || std::isnan(b[r])) {
