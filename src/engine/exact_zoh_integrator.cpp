@@ -25,6 +25,18 @@ constexpr double kBasis[kHermite][kHermite] = {
     {0, 0, 0, 0.5, -1, 0.5},         // H5
 };
 
+// out += sign M x, with plain loops: Eigen's general kernel costs more than the arithmetic on
+// these 2-8 state systems (measured: ~1000 instructions per sample on Fig. 6).
+void add_product(const Eigen::MatrixXd& M, const double* x, double* out, double sign = 1.0) {
+  const Eigen::Index rows = M.rows(), cols = M.cols();
+  const double* m = M.data();  // column-major
+  for (Eigen::Index c = 0; c < cols; ++c) {
+    const double xc = sign * x[c];
+    const double* column = m + c * rows;
+    for (Eigen::Index r = 0; r < rows; ++r) out[r] += column[r] * xc;
+  }
+}
+
 const LinearDynamics& linear_of(const ControlledPlant& plant) {
   const LinearDynamics* linear = plant.linear_dynamics();
   if (!linear) {
@@ -128,19 +140,20 @@ ExactZohIntegrator::Reached ExactZohIntegrator::advance(double t_stop) {
   if (!(h > 0.0)) return {t_, false};
   const Transition& tr = transition(h);
   linear_.held_input(u_.data());
-  z_.noalias() = tr.Phi * y_;
-  z_.noalias() += tr.Gamma * u_;
+  z_.setZero();
+  add_product(tr.Phi, y_.data(), z_.data());
+  add_product(tr.Gamma, u_.data(), z_.data());
   if (p_ > 0) {
     if (!start_known_) read_sources(t_, s0_, ds0_, dds0_);
     // At a breakpoint the interval ends with the sources' left limits.
     const bool at_break = is_breakpoint(t_stop);
     read_sources(at_break ? std::nextafter(t_stop, t_) : t_stop, s1_, ds1_, dds1_);
-    // y = z + G s: the transition acts on z.
-    z_.noalias() -= tr.PhiG * s0_;
+    // y = z + G s: the transition acts on z = y - G s0.
+    add_product(tr.PhiG, s0_.data(), z_.data(), -1.0);
     data_ << s0_, h * ds0_, h * h * dds0_, s1_, h * ds1_, h * h * dds1_;
-    z_.noalias() += tr.W * data_;
-    y_.noalias() = form_.G * s1_;
-    y_ += z_;
+    add_product(tr.W, data_.data(), z_.data());
+    y_ = z_;
+    add_product(form_.G, s1_.data(), y_.data());
     s0_ = s1_;
     ds0_ = ds1_;
     dds0_ = dds1_;
