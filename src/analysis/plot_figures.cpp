@@ -176,7 +176,7 @@ PlotSeries surface_outline(const scenario::SurfaceSpec& s, double y0, double y1)
       std::min(y0, s.hole_x2_low), s.hole_x2_low, s.hole_x2_low, s.hole_x2_high, s.hole_x2_high,
       std::max(y1, s.hole_x2_high)};
   out.label = "surface and hole";
-  out.style = "lines lw 3 lc rgb \"black\"";
+  out.style = "lines lw 2 lc rgb \"#555555\"";
   return out;
 }
 
@@ -197,17 +197,30 @@ Figure figure_11(const Trace& trace, const std::optional<scenario::SurfaceSpec>&
     if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
   }
   if (surface) {
+    // Drawn first, under the paths: the peg slides along the far wall, on the outline.
     const double margin = 0.1 * std::max(hi - lo, surface->hole_x2_high - surface->hole_x2_low);
-    panel.series.push_back(surface_outline(*surface, lo - margin, hi + margin));
+    panel.series.insert(panel.series.begin(), surface_outline(*surface, lo - margin, hi + margin));
   }
   panel.xlabel = "x1 (m)";
   panel.ylabel = "x2 (m)";
   panel.equal_aspect = true;
   Figure f;
   f.title = "Fig. 11: path of the wrist and the tool tip in the plane";
-  f.panels.push_back(std::move(panel));
+  f.panels.push_back(panel);
   f.width = 900;
   f.height = 500;
+  if (!surface) return f;
+  // The task's end happens within a few millimetres: a second panel, on the same scale in
+  // x1 and x2, shows the slot and where the tip and the wrist part.
+  const double d = surface->depth;
+  const double x2_mid = 0.5 * (surface->hole_x2_low + surface->hole_x2_high);
+  const double half = 0.5 * std::max(2.25 * d, surface->hole_x2_high - surface->hole_x2_low);
+  panel.xrange = {surface->surface_x1 - d, surface->surface_x1 + 1.25 * d};
+  panel.yrange = {x2_mid - half, x2_mid + half};
+  panel.xlabel = "x1 (m), at the hole";
+  panel.key = KeyPlace::None;  // the legend above holds
+  f.panels.push_back(std::move(panel));
+  f.height = 850;
   return f;
 }
 

@@ -35,8 +35,10 @@ std::optional<double> plain_number(const std::string& text) {
 
 // Evaluates the expression assignments into `values`, each once every other assignment it
 // reads is known. `values` holds every name an expression may read (the scenario's
-// parameters, the numeric overrides).
-void resolve_expressions(std::vector<ParamAssignment> pending, scenario::ParameterMap& values) {
+// parameters, the numeric overrides). With `self_is_previous`, an assignment may read its
+// own name, which means the value it replaces (--param "Ke=2*Ke": twice the file's Ke).
+void resolve_expressions(std::vector<ParamAssignment> pending, scenario::ParameterMap& values,
+                         bool self_is_previous) {
   std::set<std::string, std::less<>> waiting;
   for (const auto& p : pending) waiting.insert(p.name);
   while (!pending.empty()) {
@@ -44,7 +46,9 @@ void resolve_expressions(std::vector<ParamAssignment> pending, scenario::Paramet
     for (auto it = pending.begin(); it != pending.end();) {
       expr::SymbolTable table;
       for (const auto& [name, value] : values) table.define(name, value);
-      for (const auto& name : waiting) table.define(name, 0.0);
+      for (const auto& name : waiting) {
+        if (!values.contains(name)) table.define(name, 0.0);
+      }
       std::optional<expr::Expression> e;
       try {
         e.emplace(it->text, table);
@@ -59,8 +63,9 @@ void resolve_expressions(std::vector<ParamAssignment> pending, scenario::Paramet
         ++it;
         continue;
       }
-      if (waiting.contains(it->name) && std::count(e->used_names().begin(), e->used_names().end(),
-                                                   it->name) > 0) {
+      const bool reads_itself =
+          std::count(e->used_names().begin(), e->used_names().end(), it->name) > 0;
+      if (reads_itself && !(self_is_previous && values.contains(it->name))) {
         throw InputError(shown(*it) + ": the expression uses '" + it->name + "' itself");
       }
       const double value = e->evaluate();
@@ -120,7 +125,7 @@ scenario::ParameterMap evaluate_params(const std::vector<ParamAssignment>& param
       expressions.push_back(p);
     }
   }
-  resolve_expressions(std::move(expressions), values);
+  resolve_expressions(std::move(expressions), values, false);
   return values;
 }
 
@@ -159,7 +164,7 @@ scenario::Scenario load_scenario_arg(const std::string& path,
     unknown[p.name] = 0.0;
     return load(unknown);  // throws: the loader names the unknown parameter, "did you mean"
   }
-  resolve_expressions(expressions, values);
+  resolve_expressions(expressions, values, true);
   for (const auto& p : expressions) numeric[p.name] = values[p.name];
   return load(numeric);
 }

@@ -32,7 +32,8 @@ scenario::ParameterMap evaluate_params(const std::vector<ParamAssignment>& param
 
 // Loads the scenario at `path` ("-": standard input, "": the built-in default) with the
 // --param overrides; an expression override is evaluated against the file's other parameters
-// (with the numeric overrides applied), and the file is then loaded with its value.
+// (with the numeric overrides applied; its own name is the file's value, so "Ke=2*Ke"
+// doubles it), and the file is then loaded with its value.
 scenario::Scenario load_scenario_arg(const std::string& path,
                                      const std::vector<std::string>& param_texts = {});
 

@@ -65,8 +65,10 @@ def main():
         img = decode_png(path)[:, :, :3]
         colours = len(np.unique(img.reshape(-1, img.shape[2]), axis=0))
         ink = float(np.mean(np.any(img < 250, axis=2)))
-        # gnuplot's first series is drawn in dark violet (#9400d3): the data line itself
-        first = int(np.sum((img[:, :, 0] > 100) & (img[:, :, 1] < 80) & (img[:, :, 2] > 150)))
+        # the first data series is drawn in blue (#0072B2, analysis/plot.cpp; Fig. 11's
+        # wrist too): the data line itself
+        first = int(np.sum((img[:, :, 0] < 60) & (img[:, :, 1] > 80) & (img[:, :, 1] < 150)
+                           & (img[:, :, 2] > 140)))
         print(colours, ink, first)
         if colours < int(sys.argv[3]) or ink < float(sys.argv[4]) or first < 200:
             sys.exit("blank-looking PNG: %d colours, %.4f ink, %d pixels of the first series"

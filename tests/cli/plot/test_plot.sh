@@ -37,10 +37,57 @@ expect_in fig13.gp "force F1, Fm1 (N)"
 expect_exit 0 --bode fig6.csv --columns grind.1.v/v_e -o bode.png
 $PY "$CHECK" png bode.png 8 0.01 >/dev/null || fail "bode.png looks blank"
 
+# Issue 11 item 9. No --columns: positions and forces in two panels, with their units.
+expect_exit 0 peg.csv -o default.svg --script default.gp
+expect_in default.gp "set multiplot layout 2,1"
+expect_in default.gp "position x1, xm1, x2, xm2 (m)"
+expect_in default.gp "force F1, Fm1, F2, Fm2 (N)"
+# Panels aligned on time (fixed margins); a margin above autoscale for constant commands.
+expect_in default.gp "set lmargin at screen 0.1"
+expect_in default.gp "set offsets 0, 0, graph 0.05, graph 0.05"
+# Mixed units are split, never on one axis.
+expect_exit 0 long.csv --columns v1,F1,vm1 -o mixed.svg --script mixed.gp
+expect_in mixed.gp "velocity v1, vm1 (m/s)"
+expect_in mixed.gp "force F1 (N)"
+# PDF through pdfcairo.
+expect_exit 0 long.csv --columns v1 -o v1.pdf
+[ "$(head -c 5 v1.pdf)" = "%PDF-" ] || fail "v1.pdf is not a PDF"
+# Overlay of several traces, the legend naming each file; ranges and log axes; --json.
+expect_exit 0 long.csv short.csv --columns v1 -o overlay.svg --script overlay.gp --xrange 0.01:0.05 \
+  --yrange :0.2 --logx --json
+expect_in overlay.gp 'title "v1 (long.csv)"'
+expect_in overlay.gp 'title "v1 (short.csv)"'
+expect_in overlay.gp "set xrange [0.01:0.05]"
+expect_in overlay.gp "set yrange [*:0.2]"
+expect_in overlay.gp "set logscale x"
+"$PY" -c "import json,sys; r=json.load(open(sys.argv[1])); assert r['output']=='overlay.svg' and r['format']=='svg' and r['panels'][0]['series']==['v1 (long.csv)','v1 (short.csv)'], r" "$WORK/out" ||
+  fail "plot --json: $(cat "$WORK/out")"
+expect_exit 2 long.csv --columns v1 --xrange 2:1 -o x.svg
+expect_in "$WORK/err" "--xrange '2:1'"
+# '-' as the trace and as the output.
+"$HIC_SIM" plot - --columns v1 -o - --format png <long.csv >stdout.png 2>"$WORK/err" || fail "plot - -o -"
+[ "$(head -c 4 stdout.png | tail -c 3)" = "PNG" ] || fail "stdout.png is not a PNG"
+expect_exit 0 -q long.csv --columns v1 -o quiet.svg
+[ -s "$WORK/out" ] && fail "plot -q printed: $(cat "$WORK/out")"
+# Fig. 11: equal scales in x1 and x2, the tool tip drawn beside the wrist, a zoom on the hole.
+expect_exit 0 peg.csv --figure 11 -o fig11.svg --script fig11.gp
+[ "$(grep -c 'set size ratio -1' fig11.gp)" -eq 2 ] || fail "fig11: equal aspect in both panels"
+expect_in fig11.gp 'title "tool tip (p1, p2)"'
+# Bode: a compact legend inside the magnitude panel, none repeated in the phase panel.
+expect_exit 0 --bode fig6.csv -o bode.svg --script bode.gp
+expect_in bode.gp "set key inside left bottom opaque box"
+expect_in bode.gp "unset key"
+# gnuplot's messages name the user's output, not the temporary file.
+printf '#!/bin/sh\ncat >/dev/null; echo "cannot open $PWD/bad.svg.tmp.x" >&2; exit 1\n' >fake_gnuplot
+chmod +x fake_gnuplot
+HIC_GNUPLOT=$WORK/fake_gnuplot expect_exit 3 long.csv --columns v1 -o bad.svg
+expect_in "$WORK/err" "drawing 'bad.svg'"
+
 # Errors: unknown column (2), bad extension (2), missing gnuplot (3).
 expect_exit 2 long.csv --columns v7 -o x.svg
 expect_in "$WORK/err" "no column 'v7'"
-expect_exit 2 long.csv --columns v1 -o x.pdf
+expect_in "$WORK/err" "long.csv"
+expect_exit 2 long.csv --columns v1 -o x.jpg
 HIC_GNUPLOT=/nonexistent/gnuplot expect_exit 3 long.csv --columns v1 -o x.svg
 expect_in "$WORK/err" "gnuplot-nox"
 [ ! -e x.svg ] || fail "x.svg left behind by a failed plot"
