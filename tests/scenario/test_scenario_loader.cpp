@@ -106,7 +106,7 @@ TEST(ScenarioLoader, ReadsTheFig5File) {
   EXPECT_FALSE(axis.command.x.has_value());
   EXPECT_DOUBLE_EQ(s.controller.sample_rate, 1000.0);
   EXPECT_EQ(s.controller.zrem, scenario::ControllerSpec::Discretization::Tustin);
-  EXPECT_EQ(s.solver.method, scenario::SolverSpec::Method::Adams);
+  EXPECT_EQ(s.solver.method, scenario::SolverSpec::Method::Auto);  // the file says "auto"
 }
 
 TEST(ScenarioLoader, OverridesReplaceParametersBeforeAnythingIsEvaluated) {
