@@ -21,8 +21,10 @@ int guarded(const std::function<int()>& body) {
     std::cerr << "hic-sim: out of memory\n";
     return kExitIoError;
   } catch (const std::exception& e) {
-    std::cerr << "hic-sim: internal error: " << e.what() << '\n';
-    return kExitIoError;
+    std::cerr << "hic-sim: internal error (a bug in hic-sim; please report it with the command "
+                 "and its input files): "
+              << e.what() << '\n';
+    return kExitInternal;
   }
 }
 

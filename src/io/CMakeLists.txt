@@ -2,6 +2,7 @@ target_link_libraries(hic_io PUBLIC hic_scenario hic_algebra hic_expr hic_engine
 target_sources(hic_io PRIVATE
   trace_reader.cpp
   trace_writer.cpp
+  run_size.cpp
   run_report.cpp
   builtin_scenarios.cpp
   json_document.cpp

@@ -1,7 +1,6 @@
 #include "io/trace_reader.h"
 
 #include <fcntl.h>
-#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -10,6 +9,7 @@
 #include <charconv>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <unordered_map>
 
 #include "common/error.h"
@@ -202,45 +202,73 @@ class TraceParser {
   std::vector<std::size_t> line_starts_;  // offset of each data row's line in content_
 };
 
-// The whole file, mapped read-only: no copy and no zero-filled buffer, which for a trace of
-// 10^6 rows (~400 MB) costs more than parsing it.
-class MappedFile {
+// The whole input read with read(2) into one buffer that is not zero-filled (for a trace of
+// 10^6 rows, ~400 MB, zeroing costs about as much as parsing). Not mmap: a file truncated
+// while mapped (another run rewriting it, log rotation) raises SIGBUS; read(2) sees the end
+// early instead, reported as an I/O error. Pipes, FIFOs and "-" (standard input) have no
+// size in advance: the buffer grows.
+class FileContent {
  public:
-  explicit MappedFile(const std::string& path) {
+  explicit FileContent(const std::string& path) {
     const Location where{path, "", std::nullopt};
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    const bool is_stdin = path == "-";
+    const int fd = is_stdin ? STDIN_FILENO : ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) throw InputError(std::string("cannot open trace: ") + std::strerror(errno), where);
     struct stat info {};
     if (::fstat(fd, &info) != 0 || S_ISDIR(info.st_mode)) {
       const int error = S_ISDIR(info.st_mode) ? EISDIR : errno;
-      ::close(fd);
+      if (!is_stdin) ::close(fd);
       throw InputError(std::string("cannot read trace: ") + std::strerror(error), where);
     }
-    size_ = static_cast<std::size_t>(info.st_size);
-    if (size_ > 0) {
-      void* data = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd, 0);
-      const int error = errno;
-      ::close(fd);
-      if (data == MAP_FAILED) {
-        throw InputError(std::string("cannot read trace: ") + std::strerror(error), where);
-      }
-      data_ = static_cast<const char*>(data);
-      ::madvise(data, size_, MADV_SEQUENTIAL);
-    } else {
-      ::close(fd);
+    const bool sized = S_ISREG(info.st_mode);
+    const auto expected = sized ? static_cast<std::size_t>(info.st_size) : 0;
+    const int error = read_all(fd, sized ? expected + 1 : kFirstChunk);  // + 1: EOF without growing
+    if (!is_stdin) ::close(fd);
+    if (error != 0) {
+      throw IoError("cannot read trace " + describe(path) + ": " + std::strerror(error));
+    }
+    if (sized && size_ < expected) {
+      throw IoError("trace " + describe(path) + " shrank while it was read (" +
+                    std::to_string(expected) + " bytes at the start, " + std::to_string(size_) +
+                    " read): is another program rewriting it?");
     }
   }
-  ~MappedFile() {
-    if (data_ != nullptr) ::munmap(const_cast<char*>(data_), size_);
-  }
-  MappedFile(const MappedFile&) = delete;
-  MappedFile& operator=(const MappedFile&) = delete;
 
-  std::string_view content() const { return {data_ == nullptr ? "" : data_, size_}; }
+  std::string_view content() const { return {data_ ? data_.get() : "", size_}; }
 
  private:
-  const char* data_ = nullptr;
+  static constexpr std::size_t kFirstChunk = std::size_t{1} << 16;
+
+  static std::string describe(const std::string& path) {
+    return path == "-" ? std::string("standard input") : "'" + path + "'";
+  }
+
+  // Reads to the end of `fd` (a regular file may also have grown); 0 or the errno.
+  int read_all(int fd, std::size_t capacity) {
+    capacity_ = std::max<std::size_t>(capacity, 1);
+    data_ = std::make_unique_for_overwrite<char[]>(capacity_);
+    while (true) {
+      if (size_ == capacity_) grow();
+      const ssize_t n = ::read(fd, data_.get() + size_, capacity_ - size_);
+      if (n < 0) {
+        if (errno == EINTR) continue;
+        return errno;
+      }
+      if (n == 0) return 0;
+      size_ += static_cast<std::size_t>(n);
+    }
+  }
+
+  void grow() {
+    capacity_ *= 2;
+    auto bigger = std::make_unique_for_overwrite<char[]>(capacity_);
+    std::memcpy(bigger.get(), data_.get(), size_);
+    data_ = std::move(bigger);
+  }
+
+  std::unique_ptr<char[]> data_;
   std::size_t size_ = 0;
+  std::size_t capacity_ = 0;
 };
 
 }  // namespace
@@ -250,7 +278,7 @@ Trace parse_trace(std::string_view content, const std::string& source) {
 }
 
 Trace read_trace(const std::string& path) {
-  const MappedFile file(path);
+  const FileContent file(path);
   return parse_trace(file.content(), path);
 }
 

@@ -12,7 +12,7 @@
 // empty file, a header without samples, an empty or duplicate column name, a blank line
 // between samples, a row with too few or too many fields. Messages name the line (1-based,
 // the header is line 1) and the column: "line 7, column 'F1': row has 5 fields, the header
-// has 24".
+// has 24". hic::IoError when reading fails, or a regular file shrinks while it is read.
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -35,7 +35,8 @@ struct Trace {
   static std::size_t line_of_row(std::size_t row) { return row + 2; }
 };
 
-// Reads and parses the whole file at `path` in one go.
+// Reads and parses the whole file at `path` in one go, with read(2) (no mmap, so a file
+// truncated meanwhile is an IoError, not SIGBUS); pipes and FIFOs too, "-" is standard input.
 Trace read_trace(const std::string& path);
 
 // Parses trace text already in memory; `source` names it in error messages.

@@ -1,6 +1,8 @@
 #include "io/trace_writer.h"
 
+#include <dirent.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -19,8 +21,10 @@ namespace hic::io {
 namespace {
 
 constexpr std::size_t kBufferSize = std::size_t{1} << 20;  // bytes
-// The longest shortest-round-trip double, "-2.2250738585072014e-308", is 24 characters.
+// Room for one number: TraceWriter::kLongestNumber and some to spare.
 constexpr std::size_t kMaxNumber = 32;
+static_assert(kMaxNumber >= TraceWriter::kLongestNumber);
+constexpr int kMaxSymlinks = 40;  // as Linux's path resolution (ELOOP beyond)
 constexpr std::string_view kStdout = "-";
 
 std::string describe(const std::string& path) {
@@ -46,10 +50,43 @@ void check_columns(const std::vector<std::string>& columns) {
   }
 }
 
+std::string directory_of(const std::string& path) {
+  const std::size_t slash = path.rfind('/');
+  if (slash == std::string::npos) return ".";
+  return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+std::string base_name_of(const std::string& path) {
+  const std::size_t slash = path.rfind('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+// `path` with every symbolic link along the final component followed; a link to a file that
+// does not exist yet resolves to that file's name.
+std::string follow_symlinks(std::string path) {
+  for (int hops = 0; hops <= kMaxSymlinks; ++hops) {
+    struct stat info {};
+    if (::lstat(path.c_str(), &info) != 0 || !S_ISLNK(info.st_mode)) return path;
+    std::string link(static_cast<std::size_t>(info.st_size) + 256, '\0');
+    const ssize_t n = ::readlink(path.c_str(), link.data(), link.size());
+    if (n < 0) fail("resolve", path, errno);
+    link.resize(static_cast<std::size_t>(n));
+    path = (!link.empty() && link[0] == '/') ? link : directory_of(path) + "/" + link;
+  }
+  fail("resolve", path, ELOOP);
+}
+
+bool all_digits(std::string_view text) {
+  return !text.empty() && text.size() <= 10 &&
+         text.find_first_not_of("0123456789") == std::string_view::npos;
+}
+
 }  // namespace
 
-TraceWriter::TraceWriter(std::string path, std::vector<std::string> columns)
+TraceWriter::TraceWriter(std::string path, std::vector<std::string> columns,
+                         const std::vector<std::string>& inputs)
     : path_(std::move(path)),
+      target_(path_),
       final_path_(path_),
       columns_(std::move(columns)),
       buffer_(std::make_unique<char[]>(kBufferSize)) {
@@ -57,12 +94,7 @@ TraceWriter::TraceWriter(std::string path, std::vector<std::string> columns)
   if (path_ == kStdout) {
     fd_ = STDOUT_FILENO;
   } else {
-    struct stat info {};
-    if (::stat(path_.c_str(), &info) == 0 && S_ISDIR(info.st_mode)) fail("write", path_, EISDIR);
-    temp_path_ = path_ + ".tmp." + std::to_string(::getpid());
-    fd_ = ::open(temp_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-    if (fd_ < 0) fail("create", temp_path_, errno);
-    owns_fd_ = true;
+    open_target(inputs);
   }
   put("t,stage");
   for (const auto& name : columns_) {
@@ -70,6 +102,68 @@ TraceWriter::TraceWriter(std::string path, std::vector<std::string> columns)
     put(name);
   }
   put("\n");
+}
+
+void TraceWriter::open_target(const std::vector<std::string>& inputs) {
+  target_ = follow_symlinks(path_);
+  final_path_ = target_;
+  struct stat info {};
+  const bool exists = ::stat(target_.c_str(), &info) == 0;
+  for (const auto& input : inputs) {
+    struct stat in {};
+    if (exists && ::stat(input.c_str(), &in) == 0 && in.st_dev == info.st_dev &&
+        in.st_ino == info.st_ino) {
+      throw InputError("the trace would overwrite the input file '" + input +
+                           "'; choose another trace path",
+                       Location{path_, "", std::nullopt});
+    }
+  }
+  if (exists && S_ISDIR(info.st_mode)) fail("write", path_, EISDIR);
+  if (exists && (S_ISBLK(info.st_mode) || S_ISSOCK(info.st_mode))) {
+    throw IoError("cannot write trace " + describe(path_) + ": " +
+                  (S_ISBLK(info.st_mode) ? "a block device" : "a socket") +
+                  " is not written to; give a file, a character device or a FIFO");
+  }
+  if (exists && (S_ISCHR(info.st_mode) || S_ISFIFO(info.st_mode))) {
+    // Written through: replacing /dev/null or a pipe by a regular file is never wanted.
+    fd_ = ::open(target_.c_str(), O_WRONLY | O_CLOEXEC);
+    if (fd_ < 0) fail("open", path_, errno);
+    owns_fd_ = true;
+    return;
+  }
+  remove_stale_temporaries();
+  temp_path_ = target_ + ".tmp." + std::to_string(::getpid());
+  fd_ = ::open(temp_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd_ < 0) {
+    const int error = errno;
+    temp_path_.clear();
+    fail("create", target_ + ".tmp." + std::to_string(::getpid()), error);
+  }
+  owns_fd_ = true;
+}
+
+// `<target>.tmp.<pid>` left by a process killed outright (SIGKILL, power loss): deleted when
+// process <pid> no longer exists. A live process with that number, or one in another PID
+// namespace sharing the directory, keeps its file.
+void TraceWriter::remove_stale_temporaries() {
+  const std::string directory = directory_of(target_);
+  const std::string prefix = base_name_of(target_) + ".tmp.";
+  DIR* dir = ::opendir(directory.c_str());
+  if (dir == nullptr) return;  // creating the temporary file will report why
+  while (const dirent* entry = ::readdir(dir)) {
+    const std::string_view name(entry->d_name);
+    if (name.substr(0, prefix.size()) != prefix || !all_digits(name.substr(prefix.size()))) continue;
+    const long pid = std::stol(std::string(name.substr(prefix.size())));
+    if (pid <= 0 || pid == ::getpid()) continue;
+    if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;
+    const std::string stale = directory + "/" + std::string(name);
+    struct stat info {};
+    if (::lstat(stale.c_str(), &info) == 0 && S_ISREG(info.st_mode) &&
+        ::unlink(stale.c_str()) == 0) {
+      removed_stale_.push_back(stale);
+    }
+  }
+  ::closedir(dir);
 }
 
 TraceWriter::~TraceWriter() {
@@ -132,7 +226,7 @@ void TraceWriter::flush() {
       // Keep what was not written at the front, for a later attempt.
       std::memmove(buffer_.get(), buffer_.get() + done, used_ - done);
       used_ -= done;
-      fail("write", owns_fd_ ? temp_path_ : path_, error);
+      fail("write", temp_path_.empty() ? path_ : temp_path_, error);
     }
     done += static_cast<std::size_t>(n);
   }
@@ -143,7 +237,7 @@ void TraceWriter::close_file() {
   if (!owns_fd_ || fd_ < 0) return;
   const int fd = fd_;
   fd_ = -1;  // closed even when close reports an error
-  if (::close(fd) != 0) fail("close", temp_path_, errno);
+  if (::close(fd) != 0) fail("close", temp_path_.empty() ? path_ : temp_path_, errno);
 }
 
 void TraceWriter::rename_to(const std::string& target) {
@@ -158,9 +252,9 @@ void TraceWriter::finish() {
   if (state_ != State::Open) throw std::logic_error("TraceWriter::finish called twice");
   flush();
   close_file();
-  if (owns_fd_) rename_to(path_);
+  if (!writes_through()) rename_to(target_);
   state_ = State::Finished;
-  final_path_ = path_;
+  final_path_ = target_;
 }
 
 void TraceWriter::finish_incomplete() {
@@ -176,8 +270,8 @@ void TraceWriter::finish_incomplete() {
   };
   if (fd_ >= 0) attempt([&] { flush(); });
   attempt([&] { close_file(); });
-  if (owns_fd_) {
-    const std::string target = path_ + ".incomplete";
+  if (!writes_through()) {
+    const std::string target = target_ + ".incomplete";
     final_path_ = temp_path_;  // where the data stays if the rename fails
     attempt([&] {
       rename_to(target);

@@ -5,18 +5,28 @@
 // decimal form that reads back to the same double (std::to_chars), `nan`, `inf`, `-inf`.
 // Rows go through a 1 MiB buffer written with write(2); row() never allocates.
 //
-// A file is written under a temporary name in its own directory, `<path>.tmp.<pid>`, and
-// renamed onto `<path>` by finish() (an atomic replace: an existing file at `<path>` stays
-// untouched until then, and readers never see a half-written file under the final name).
-// finish_incomplete() renames it to `<path>.incomplete` instead, so a failed run keeps its
-// data but never leaves a file that looks finished; the destructor does that when neither was
-// called, and never throws. A process killed outright leaves `<path>.tmp.<pid>` behind.
-//
-// Path "-" writes straight to standard output: no temporary file and no rename; nothing marks
-// an incomplete run there except the program's exit status.
+// Where the data goes depends on what `path` is (docs/reliability.md, "Output files"):
+// - "-": standard output, written straight through.
+// - a symbolic link: followed (up to 40 links, even to a target that does not exist yet);
+//   what follows applies to the target, and the link itself is never replaced.
+// - a regular file, or nothing yet: written under a temporary name in the target's own
+//   directory, `<target>.tmp.<pid>`, and renamed onto `<target>` by finish() (an atomic
+//   replace: an existing file stays untouched until then, and readers never see a
+//   half-written file under the final name). finish_incomplete() renames it to
+//   `<target>.incomplete` instead, so a failed or interrupted run keeps its data but never
+//   leaves a file that looks finished; the destructor does that when neither was called, and
+//   never throws. A process killed outright leaves `<target>.tmp.<pid>` behind; the next
+//   writer of the same target deletes it once process <pid> no longer exists.
+// - a character device or a FIFO (/dev/null, /dev/full, a named pipe): opened and written
+//   through, never replaced; like standard output, nothing there marks an incomplete run
+//   except the program's exit status.
+// - a directory, a block device or a socket: refused.
+// `inputs` (the scenario file) are never written: a target that is the same file (same
+// device and inode, through any link) is an InputError.
 //
 // Every failure to create, write, close or rename throws hic::IoError naming the path and the
-// system's reason (strerror).
+// system's reason (strerror), e.g. EFBIG under a file-size limit (with SIGXFSZ ignored, as
+// the CLI does).
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -27,11 +37,13 @@ namespace hic::io {
 
 class TraceWriter {
  public:
-  // Creates the temporary file and writes the header. `columns` follow t and stage; they must
-  // be non-empty, unique, free of ',' and line breaks, and not "t" or "stage"
-  // (hic::InputError otherwise). Throws hic::IoError when the file cannot be created, or
-  // `path` is a directory.
-  TraceWriter(std::string path, std::vector<std::string> columns);
+  // Creates the temporary file (or opens the device) and writes the header. `columns` follow
+  // t and stage; they must be non-empty, unique, free of ',' and line breaks, and not "t" or
+  // "stage" (hic::InputError otherwise). Throws hic::IoError when the file cannot be created,
+  // or the target is a directory, a block device or a socket; hic::InputError when it is one
+  // of `inputs`.
+  TraceWriter(std::string path, std::vector<std::string> columns,
+              const std::vector<std::string>& inputs = {});
   TraceWriter(const TraceWriter&) = delete;
   TraceWriter& operator=(const TraceWriter&) = delete;
   ~TraceWriter();
@@ -48,11 +60,25 @@ class TraceWriter {
   // failure after trying every step.
   void finish_incomplete();
 
+  // The longest number row() writes, "-2.2250738585072014e-308", and so an upper bound of one
+  // row's size in bytes (io/run_size.h estimates a run's trace with it).
+  static constexpr std::size_t kLongestNumber = 24;
+  static std::size_t max_row_bytes(std::size_t columns, std::size_t longest_stage) {
+    return kLongestNumber + 1 + longest_stage + columns * (1 + kLongestNumber) + 1;
+  }
+
   const std::string& path() const { return path_; }  // as given ("-": standard output)
-  // Where the data is: path() after finish() (and while open: where finish() will put it),
-  // `<path>.incomplete` after finish_incomplete() (temp_path() if that rename failed).
+  // The file written: path() with its symbolic links followed.
+  const std::string& target() const { return target_; }
+  // True for standard output, a device or a FIFO: no temporary file, no rename, no
+  // .incomplete.
+  bool writes_through() const { return temp_path_.empty(); }
+  // Temporary files of dead processes deleted when this writer was created.
+  const std::vector<std::string>& removed_stale() const { return removed_stale_; }
+  // Where the data is: target() after finish() (and while open: where finish() will put it),
+  // `<target>.incomplete` after finish_incomplete() (temp_path() if that rename failed).
   const std::string& final_path() const { return final_path_; }
-  // The temporary file while open ("" for standard output).
+  // The temporary file while open ("" when writing through).
   const std::string& temp_path() const { return temp_path_; }
   const std::vector<std::string>& columns() const { return columns_; }
   std::size_t rows() const { return rows_; }
@@ -67,11 +93,15 @@ class TraceWriter {
   void flush();
   void close_file();
   void rename_to(const std::string& target);
+  void open_target(const std::vector<std::string>& inputs);
+  void remove_stale_temporaries();
 
   std::string path_;
+  std::string target_;
   std::string temp_path_;
   std::string final_path_;
   std::vector<std::string> columns_;
+  std::vector<std::string> removed_stale_;
   int fd_ = -1;
   bool owns_fd_ = false;  // false for standard output
   State state_ = State::Open;
