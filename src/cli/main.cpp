@@ -1,12 +1,14 @@
 #include <signal.h>
 
 #include <CLI/CLI.hpp>
+#include <iostream>
+#include <string>
 #include <string_view>
 
 #include "cli/commands.h"
+#include "cli/common_options.h"
 #include "cli/exit_codes.h"
 #include "common/interrupt.h"
-#include "hic/version.h"
 
 namespace {
 
@@ -45,7 +47,10 @@ void prepare_subcommands(CLI::App& app) {
       }
     }
   }
-  app.footer(hic::cli::kExitCodesFooter);
+  app.footer(
+      "Run `hic-sim SUBCOMMAND --help` for its options and examples; `hic-sim run` with no\n"
+      "file runs the built-in peg-in-the-hole task.\n" +
+      std::string(hic::cli::kExitCodesFooter));
 }
 
 }  // namespace
@@ -53,7 +58,7 @@ void prepare_subcommands(CLI::App& app) {
 int main(int argc, char** argv) {
   ignore_file_size_signal();
   CLI::App app{"hic-sim: scenario simulator for hybrid impedance control of robot manipulators"};
-  app.set_version_flag("--version", std::string("hic-sim ") + hic::kVersion);
+  app.set_version_flag("--version", hic::cli::version_line());
   app.require_subcommand(0, 1);
 
   int exit_code = hic::cli::kExitOk;
@@ -72,13 +77,10 @@ int main(int argc, char** argv) {
     return code == 0 ? hic::cli::kExitOk : hic::cli::kExitBadInput;
   }
   if (app.get_subcommands().empty()) {
-    // `hic-sim` with no subcommand runs the built-in default scenario, like `hic-sim run`.
-    CLI::App* run = app.get_subcommand("run");
-    try {
-      run->parse(std::vector<std::string>{});
-    } catch (const CLI::ParseError& e) {
-      return app.exit(e) == 0 ? hic::cli::kExitOk : hic::cli::kExitBadInput;
-    }
+    // A bare `hic-sim` is a usage error, as for other multi-command tools: the usage goes to
+    // stderr and the exit status is 2 (docs/scenario-format.md, "Command line").
+    std::cerr << app.help() << "hic-sim: error: a subcommand is required\n";
+    return hic::cli::kExitBadInput;
   }
   return exit_code;
 }

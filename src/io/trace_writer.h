@@ -89,6 +89,7 @@ class TraceWriter {
 
   void put(std::string_view text);
   void put_number(double value);
+  void put_char(char c);
   void check_stage(std::string_view stage);
   void flush();
   void close_file();
@@ -108,6 +109,7 @@ class TraceWriter {
   std::unique_ptr<char[]> buffer_;
   std::size_t used_ = 0;
   std::size_t rows_ = 0;
+  std::string last_stage_;  // the last row's, checked (256 bytes reserved)
 };
 
 }  // namespace hic::io
