@@ -2,8 +2,8 @@
 # The sanitizer part of CI (called by scripts/test.sh; docs/reliability.md, "Sanitizers"):
 # builds hic-sim and its tests with GCC's AddressSanitizer and UndefinedBehaviorSanitizer in
 # ./build-asan, leak checking on and every report fatal (-fno-sanitize-recover), runs the unit
-# and CLI tests under them, then the fuzz harnesses for a bounded time when scripts/fuzz.sh
-# exists. The golden-trace tests are left to the normal build (they check numbers, not memory,
+# and CLI tests (and the fuzz corpus replay) under them, then the fuzz harnesses for a bounded
+# time when scripts/fuzz.sh exists. The golden-trace tests are left to the normal build (they check numbers, not memory,
 # and take most of the time under ASan).
 #
 # Usage: scripts/sanitize.sh [FUZZ_SECONDS]   (default 60 per harness; 0 skips fuzzing)
@@ -27,11 +27,12 @@ built=$(date +%s)
 # Any report fails the test that raised it; leaks are checked at exit of every process.
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:halt_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -L 'unit|cli' -LE 'golden|bench'
+ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -L 'unit|cli|fuzz' -LE 'golden|bench'
 tested=$(date +%s)
 
+# scripts/fuzz.sh (clang, libFuzzer, its own build-fuzz/) sets its own sanitizer options.
 if [ "$fuzz_seconds" != 0 ] && [ -f scripts/fuzz.sh ]; then
-  bash scripts/fuzz.sh "$fuzz_seconds"
+  env -u ASAN_OPTIONS -u UBSAN_OPTIONS bash scripts/fuzz.sh "$fuzz_seconds"
 fi
 done_at=$(date +%s)
 echo "sanitize: build $((built - start)) s, tests $((tested - built)) s," \

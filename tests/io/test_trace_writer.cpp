@@ -2,6 +2,8 @@
 
 #include <fcntl.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -16,6 +18,7 @@
 #include <limits>
 #include <random>
 #include <sstream>
+#include <thread>
 
 #include "alloc_counter.h"
 #include "common/error.h"
@@ -347,6 +350,138 @@ TEST_F(TraceWriterTest, StdoutGetsTheSameBytes) {
   ::close(capture);
   EXPECT_EQ(slurp(pattern), "t,stage,x1\n2,b,-0.25\n");
   fs::remove(pattern);
+}
+
+
+// --- Output that is not a regular file (docs/reliability.md, "Output files") ----------------
+
+struct NodeId {
+  dev_t dev = 0;
+  ino_t ino = 0;
+  mode_t type = 0;
+  bool operator==(const NodeId&) const = default;
+};
+NodeId node_of(const std::string& path) {
+  struct stat info {};
+  EXPECT_EQ(::lstat(path.c_str(), &info), 0) << path;
+  return {info.st_dev, info.st_ino, static_cast<mode_t>(info.st_mode & S_IFMT)};
+}
+
+TEST_F(TraceWriterTest, DevNullIsWrittenThroughNeverReplaced) {
+  const NodeId before = node_of("/dev/null");
+  {
+    TraceWriter writer("/dev/null", {"x1"});
+    EXPECT_TRUE(writer.writes_through());
+    EXPECT_EQ(writer.temp_path(), "");
+    const double x = 1.0;
+    writer.row(0.0, "a", &x);
+    writer.finish();
+    EXPECT_EQ(writer.final_path(), "/dev/null");
+  }
+  {
+    TraceWriter unfinished("/dev/null", {"x1"});  // destructor: no /dev/null.incomplete
+  }
+  EXPECT_TRUE(node_of("/dev/null") == before);
+  EXPECT_EQ(before.type, static_cast<mode_t>(S_IFCHR));
+  EXPECT_FALSE(fs::exists("/dev/null.incomplete"));
+}
+
+TEST_F(TraceWriterTest, FifoIsWrittenThroughNeverReplaced) {
+  const std::string fifo = file("pipe");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::string received;
+  std::thread reader([&] { received = slurp(fifo); });
+  {
+    TraceWriter writer(fifo, {"x1"});
+    EXPECT_TRUE(writer.writes_through());
+    const double x = 0.5;
+    writer.row(1.0, "a", &x);
+    writer.finish();
+  }
+  reader.join();
+  EXPECT_EQ(received, "t,stage,x1\n1,a,0.5\n");
+  EXPECT_EQ(node_of(fifo).type, static_cast<mode_t>(S_IFIFO));
+  EXPECT_EQ(entries(dir_), std::vector<std::string>{"pipe"});
+}
+
+TEST_F(TraceWriterTest, SymlinkIsFollowedAndKept) {
+  { std::ofstream(file("target.csv")) << "old"; }
+  fs::create_symlink("target.csv", dir_ / "link.csv");
+  fs::create_symlink("link.csv", dir_ / "link2.csv");  // a chain
+  {
+    TraceWriter writer(file("link2.csv"), {"x1"});
+    EXPECT_EQ(writer.target(), file("target.csv"));
+    EXPECT_EQ(fs::path(writer.temp_path()).parent_path(), dir_);
+    const double x = 2.0;
+    writer.row(0.0, "a", &x);
+    writer.finish();
+    EXPECT_EQ(writer.final_path(), file("target.csv"));
+  }
+  EXPECT_TRUE(fs::is_symlink(dir_ / "link.csv"));
+  EXPECT_TRUE(fs::is_symlink(dir_ / "link2.csv"));
+  EXPECT_EQ(slurp(file("target.csv")), "t,stage,x1\n0,a,2\n");
+
+  // A link to a file that does not exist yet creates that file; a failed run leaves
+  // the .incomplete next to it, in the target's directory.
+  fs::create_directory(dir_ / "sub");
+  fs::create_symlink("sub/new.csv", dir_ / "dangling.csv");
+  { TraceWriter unfinished(file("dangling.csv"), {"x1"}); }
+  EXPECT_TRUE(fs::exists(dir_ / "sub" / "new.csv.incomplete"));
+  EXPECT_TRUE(fs::is_symlink(dir_ / "dangling.csv"));
+}
+
+TEST_F(TraceWriterTest, SymlinkLoopIsAnIoError) {
+  fs::create_symlink("b", dir_ / "a");
+  fs::create_symlink("a", dir_ / "b");
+  EXPECT_NE(io_error_of([&] { TraceWriter(file("a"), {"x1"}); }).find(std::strerror(ELOOP)),
+            std::string::npos);
+}
+
+TEST_F(TraceWriterTest, TheInputFileIsNeverOverwritten) {
+  { std::ofstream(file("s.json")) << "{}"; }
+  fs::create_symlink("s.json", dir_ / "soft.csv");
+  fs::create_hard_link(dir_ / "s.json", dir_ / "hard.csv");
+  for (const char* out : {"s.json", "soft.csv", "hard.csv"}) {
+    try {
+      TraceWriter writer(file(out), {"x1"}, {file("s.json")});
+      ADD_FAILURE() << out << ": no InputError";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("would overwrite the input file"), std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_EQ(slurp(file("s.json")), "{}");
+  EXPECT_EQ(entries(dir_), (std::vector<std::string>{"hard.csv", "s.json", "soft.csv"}));
+}
+
+TEST_F(TraceWriterTest, StaleTemporaryOfADeadProcessIsRemoved) {
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) ::_exit(0);
+  ASSERT_EQ(::waitpid(child, nullptr, 0), child);  // reaped: the pid is free
+  const std::string dead = file("out.csv.tmp." + std::to_string(child));
+  const std::string live = file("out.csv.tmp.1");  // init never dies
+  const std::string other = file("other.csv.tmp." + std::to_string(child));
+  for (const auto& path : {dead, live, other}) std::ofstream(path) << "partial";
+  {
+    TraceWriter writer(file("out.csv"), {"x1"});
+    EXPECT_EQ(writer.removed_stale(), std::vector<std::string>{dead});
+    writer.finish();
+  }
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(live));
+  EXPECT_TRUE(fs::exists(other));
+}
+
+TEST(TraceWriterSize, MaxRowBytesBoundsEveryRow) {
+  // The longest numbers there are, in every column.
+  const double worst = -2.2250738585072014e-308;
+  char text[64];
+  const auto end = std::to_chars(text, text + sizeof text, worst);
+  EXPECT_EQ(static_cast<std::size_t>(end.ptr - text), TraceWriter::kLongestNumber);
+  const std::string line = std::string(text, end.ptr) + ",stage" +
+                           std::string(3 * (1 + TraceWriter::kLongestNumber), 'x') + "\n";
+  EXPECT_EQ(TraceWriter::max_row_bytes(3, 5), line.size());
 }
 
 }  // namespace
