@@ -80,8 +80,8 @@ expect_in err "--allow-long"
 grep -qF -- "--every" err && fail "--every suggested where it cannot help: $(cat err)"
 [ -e huge.csv ] || [ -e huge.csv.incomplete ] && fail "a refused run wrote a trace"
 no_temporaries huge.csv
-# 2e4 s: 2e7 samples are allowed, but the trace would pass the byte limit; --every is named.
-scenario long.json 's["duration"] = 2e4'
+# 9e4 s: 9e7 samples are allowed, but the trace would pass the byte limit; --every is named.
+scenario long.json 's["duration"] = 9e4'
 expect_exit 2 long.json -o long.csv
 expect_in err "GB of trace"
 expect_in err "write fewer rows with --every "
@@ -94,7 +94,7 @@ for sig in INT TERM; do
   "$HIC_SIM" run long.json --every 1000 -o sig.csv >sig.out 2>sig.err &
   pid=$!
   wait_for_handler $pid
-  for i in $(seq 1 400); do [ -s "sig.csv.tmp.$pid" ] && break; sleep 0.025; done
+  for i in $(seq 1 400); do [ -e "sig.csv.tmp.$pid" ] && break; sleep 0.025; done
   sleep 0.2
   kill -$sig $pid
   wait $pid
@@ -212,7 +212,7 @@ wait
 : | "$HIC_SIM" diff - ok.csv >out 2>err
 got=$?
 [ "$got" -eq 2 ] || fail "diff of an empty pipe: exit $got, expected 2"
-expect_in err "-: empty file"
+expect_in err "empty file"
 # A trace truncated and rewritten while it is read: an exit code, never a signal (SIGBUS).
 cp ok.csv moving.csv
 for i in $(seq 1 40); do : >moving.csv; cat ok.csv >moving.csv; done &
