@@ -30,3 +30,12 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${HIC_DEFAULT_SCE
 file(READ ${HIC_DEFAULT_SCENARIO} HIC_DEFAULT_SCENARIO_TEXT)
 configure_file(builtin_scenario_text.h.in
                ${CMAKE_CURRENT_BINARY_DIR}/generated/io/builtin_scenario_text.h @ONLY)
+
+# GCC 12 under AddressSanitizer (scripts/sanitize.sh) reports -Wmaybe-uninitialized inside
+# libstdc++'s <regex>, which valijson uses for the schema's patterns: a false positive in a
+# third-party header (issue 14). Silenced for this one file in that build only; our code keeps
+# -Werror everywhere else. (docs/reliability.md, "Sanitizers")
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_FLAGS MATCHES "-fsanitize=[a-z,]*address")
+  set_source_files_properties(schema_validator.cpp PROPERTIES
+                              COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
