@@ -1,5 +1,7 @@
 // hic-sim run [SCENARIO.json|-] [-o FILE|-] [--every N] [--param NAME=EXPR]... [--json]
-//             [--summary FILE|-] [-q|-v]
+//             [--summary FILE|-] [-q|-v] [--allow-long]
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -11,7 +13,9 @@
 #include "cli/guarded.h"
 #include "cli/inputs.h"
 #include "common/error.h"
+#include "common/interrupt.h"
 #include "io/run_report.h"
+#include "io/run_size.h"
 #include "io/trace_writer.h"
 #include "engine/simulation.h"
 
@@ -27,6 +31,7 @@ struct RunOptions {
   bool json = false;
   std::string summary;  // empty: stdout (stderr when the trace is on stdout); "-": stdout
   CommonOptions common;
+  bool allow_long = false;  // lifts io/run_size.h's limits
 };
 
 // The summary is a result: on stdout, unless the trace takes stdout (-o -); then on stderr,
@@ -68,6 +73,46 @@ class WriterSink final : public sim::TraceSink {
   io::TraceWriter& writer_;
 };
 
+std::string number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
+}
+
+// A run far larger than any figure of the paper is most likely a typo (1e9 s for 1e0 s):
+// refused before it starts, exit 2, unless --allow-long.
+void check_run_size(const scenario::Scenario& s, std::size_t columns, int every, bool trace) {
+  const io::RunSize size = io::estimate_run_size(s, columns, every, trace);
+  if (size.within_limits()) return;
+  std::string message = "a run of " + number(s.duration) + " s at " +
+                        number(s.controller.sample_rate) + " Hz is " + number(size.samples) +
+                        " controller samples";
+  if (trace) message += " and would write up to " + number(size.trace_bytes / 1e9) + " GB of trace";
+  message += " (limits: " + number(io::kMaxRunSamples) + " samples, " +
+             number(io::kMaxTraceBytes / 1e9) + " GB)";
+  const std::int64_t every_needed = io::every_within_limits(s, columns);
+  if (trace && size.samples <= io::kMaxRunSamples && every_needed > 0) {
+    message += "; write fewer rows with --every " + std::to_string(every_needed) +
+               " (or more), or --no-trace";
+  }
+  message += "; --allow-long runs it anyway";
+  throw InputError(message, Location{s.file, "/duration", std::nullopt});
+}
+
+// A write error (disk full, EFBIG under ulimit -f) in the middle of the run: keep the rows
+// written so far as FILE.incomplete and say so in the message (exit 3).
+[[noreturn]] void fail_writing(io::TraceWriter& writer, const IoError& error) {
+  std::string message = error.what();
+  try {
+    if (!writer.finished()) writer.finish_incomplete();
+  } catch (const IoError&) {
+    // The first error is the one to report; the data stays where final_path() says.
+  }
+  if (!writer.writes_through()) message += "; the rows written so far are in '" +
+                                           writer.final_path() + "'";
+  throw IoError(message);
+}
+
 int run_scenario(const RunOptions& o) {
   const scenario::Scenario s = load_scenario_arg(o.scenario, o.params);
   sim::Simulation simulation(s);
@@ -77,26 +122,47 @@ int run_scenario(const RunOptions& o) {
   verbose_note(o.common, "running '" + s.name + "' (" + s.file + ") for " +
                              std::to_string(s.duration) + " s at " +
                              std::to_string(s.controller.sample_rate) + " Hz");
+  const int every = o.every > 0 ? o.every : s.output.every;
+  if (!o.allow_long) check_run_size(s, simulation.trace_columns().size(), every, !o.no_trace);
 
   io::RunContext context{s.name, s.file, "", true};
   std::optional<io::TraceWriter> writer;
   std::optional<WriterSink> sink;
   if (!o.no_trace) {
-    writer.emplace(o.output.empty() ? s.name + ".csv" : o.output, simulation.trace_columns());
+    std::vector<std::string> inputs;  // never overwritten by the trace
+    if (!o.scenario.empty() && o.scenario != "-") inputs.push_back(o.scenario);
+    writer.emplace(o.output.empty() ? s.name + ".csv" : o.output, simulation.trace_columns(),
+                   inputs);
+    for (const auto& stale : writer->removed_stale()) {
+      std::cerr << "hic-sim: removed '" << stale << "', left by a run that was killed\n";
+    }
     sink.emplace(*writer);
   }
-  const sim::RunSummary summary =
-      simulation.run(sink ? &*sink : nullptr, o.every > 0 ? o.every : s.output.every);
+  std::optional<sim::RunSummary> result;
+  try {
+    result = simulation.run(sink ? &*sink : nullptr, every);
+    if (writer && result->outcome.ok()) writer->finish();
+    if (writer && !result->outcome.ok()) writer->finish_incomplete();
+  } catch (const IoError& e) {
+    if (!writer) throw;
+    fail_writing(*writer, e);
+  }
+  const sim::RunSummary& summary = *result;
   if (writer) {
-    if (summary.outcome.ok()) {
-      writer->finish();
-    } else {
-      writer->finish_incomplete();
-    }
     context.trace_path = writer->final_path();
     context.trace_complete = summary.outcome.ok();
   }
   write_summary(o, summary, context);
+  if (summary.outcome.status == sim::Outcome::Status::Interrupted) {
+    const int signal_number = interrupt_signal().load();
+    std::cerr << "hic-sim: interrupted (signal " << signal_number << ") at t = "
+              << summary.outcome.time << " s in stage '" << summary.outcome.stage << "'";
+    if (writer && !writer->writes_through()) {
+      std::cerr << "; the trace so far is in '" << writer->final_path() << "'";
+    }
+    std::cerr << '\n';
+    return exit_for_signal(signal_number);
+  }
   if (!summary.outcome.ok()) {
     std::cerr << "hic-sim: run failed: " << sim::to_string(summary.outcome.status)
               << " at t = " << summary.outcome.time << " s in stage '" << summary.outcome.stage
@@ -132,6 +198,8 @@ void setup_run(CLI::App& app, int& exit_code) {
       ->type_name("NAME=EXPR")
       ->allow_extra_args(false);
   sub->add_flag("--json", options->json, "Print the summary as JSON");
+  sub->add_flag("--allow-long", options->allow_long,
+                "Run even above the size limits (docs/reliability.md, 'Run size limits')");
   sub->add_option("--summary", options->summary,
                   "Write the summary to FILE ('-': stdout); default stdout, or stderr when the "
                   "trace is on stdout (-o -)")
@@ -144,8 +212,9 @@ void setup_run(CLI::App& app, int& exit_code) {
       "  hic-sim run            # the built-in peg-in-the-hole task\n"
       "  hic-sim run - -o - < fig5.json > fig5.csv   # stdin to stdout; summary on stderr\n"
       "Exit status: 0 completed, 1 the run failed (timeout, divergence, solver),\n"
-      "2 invalid scenario or option, 3 the trace could not be written.\n"
-      "A failed run keeps its trace as FILE.incomplete.");
+      "2 invalid scenario or option, or a run above the size limits (see --allow-long),\n"
+      "3 the trace could not be written, 130/143 stopped by SIGINT/SIGTERM.\n"
+      "A failed or interrupted run keeps its trace as FILE.incomplete.");
   sub->callback(
       [options, &exit_code]() { exit_code = guarded([&] { return run_scenario(*options); }); });
 }

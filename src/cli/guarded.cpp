@@ -35,8 +35,10 @@ int guarded(const std::function<int()>& body) {
     std::cerr << "hic-sim: error: invalid JSON at byte " << e.byte << ": " << e.what() << '\n';
     return kExitBadInput;
   } catch (const std::exception& e) {
-    std::cerr << "hic-sim: internal error: " << e.what() << '\n';
-    return kExitIoError;
+    std::cerr << "hic-sim: internal error (a bug in hic-sim; please report it with the command "
+                 "and its input files): "
+              << e.what() << '\n';
+    return kExitInternal;
   }
 }
 
