@@ -4,6 +4,7 @@ target_sources(hic_analysis PRIVATE
   diff_report_format.cpp
   closed_loop.cpp
   sampled_data.cpp
+  kalman_decomposition.cpp
   frequency_response.cpp
   analysis_report.cpp
   plot.cpp

@@ -119,6 +119,13 @@ void sampled_text(std::ostream& out, const AxisAnalysis& a) {
     out << (i ? ", " : "") << num(std::abs(a.sampled.eigenvalues[i]), 9);
   }
   out << '\n';
+  if (!a.sampled.hidden_eigenvalues.empty()) {
+    out << "    hidden modes |z| (not excited by the commands or not seen by x, v, F): ";
+    for (std::size_t i = 0; i < a.sampled.hidden_eigenvalues.size(); ++i) {
+      out << (i ? ", " : "") << num(std::abs(a.sampled.hidden_eigenvalues[i]), 9);
+    }
+    out << '\n';
+  }
   if (a.sampled.integrator_mode_excluded) {
     out << "    z = 1 of the position x = integral of v excluded (no position feedback: no "
            "input-output map sees it)\n";
@@ -182,6 +189,13 @@ nlohmann::json limit_json(const Limit& l) {
   return l.value > 0 ? "inf" : "-inf";
 }
 
+// Highest power first, as the impedance DSL writes them and as MATLAB, python-control and
+// scipy.signal (tf, np.roots, np.polyval) take them; the JSON names the order beside them.
+std::vector<double> highest_first(const Polynomial& p) {
+  const auto& c = p.coefficients();
+  return {c.rbegin(), c.rend()};
+}
+
 nlohmann::json transfer_json(const TransferAnalysis& t) {
   nlohmann::json dominant = nlohmann::json::array();
   for (const auto& d : t.dominant) {
@@ -193,8 +207,9 @@ nlohmann::json transfer_json(const TransferAnalysis& t) {
           {"equation", t.tf.equation},
           {"unit", t.tf.unit},
           {"transfer_function", t.tf.H.to_string(17)},
-          {"numerator", t.tf.H.num().coefficients()},
-          {"denominator", t.tf.H.den().coefficients()},
+          {"coefficient_order", kCoefficientOrder},
+          {"numerator", highest_first(t.tf.H.num())},
+          {"denominator", highest_first(t.tf.H.den())},
           {"poles", complex_list(t.poles)},
           {"zeros", complex_list(t.zeros)},
           {"dc_gain", limit_json(t.dc_gain)},
@@ -214,6 +229,8 @@ nlohmann::json sampled_json(const AxisAnalysis& a) {
           {"continuous_stable", a.sampled.continuous_stable},
           {"spectral_radius", number_or_null(a.sampled.spectral_radius)},
           {"eigenvalues", complex_list(a.sampled.eigenvalues)},
+          {"hidden_eigenvalues", complex_list(a.sampled.hidden_eigenvalues)},
+          {"hidden_spectral_radius", number_or_null(a.sampled.hidden_radius)},
           {"integrator_mode_excluded", a.sampled.integrator_mode_excluded},
           {"message", a.sampled.message},
           {"min_sample_rate", optional_json(a.edges.min_sample_rate)},

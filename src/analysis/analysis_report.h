@@ -14,6 +14,10 @@
 
 namespace hic::analysis {
 
+// The order of the polynomial coefficients in report_to_json ("numerator", "denominator"):
+// highest power of s first, the convention of the DSL, MATLAB, python-control and scipy.
+inline constexpr const char* kCoefficientOrder = "highest power first";
+
 struct AxisAnalysis {
   std::string stage;
   int axis = 1;  // 1-based

@@ -8,6 +8,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "algebra/realization.h"
+#include "analysis/kalman_decomposition.h"
 #include "algebra/state_space.h"
 #include "common/error.h"
 #include "model/revolute_prismatic_arm.h"
@@ -165,6 +166,8 @@ std::string to_string(SampledVerdict verdict) {
   switch (verdict) {
     case SampledVerdict::Stable:
       return "stable";
+    case SampledVerdict::Marginal:
+      return "marginally stable";
     case SampledVerdict::UnstableSampled:
       return "unstable at this sample rate";
     case SampledVerdict::UnstableContinuous:
@@ -177,35 +180,83 @@ std::string to_string(SampledVerdict verdict) {
 
 namespace {
 
-// Eigenvalues of the input-output modes and whether the integrator mode was excluded.
+// The modes of the loop, split by the Kalman decomposition into the input-output ones (the
+// minimal realisation from the commands w to x, v, F) and the hidden ones.
 struct Modes {
-  std::vector<std::complex<double>> eigenvalues;
-  double radius = 0.0;
+  std::vector<std::complex<double>> eigenvalues;  // input-output modes
+  std::vector<std::complex<double>> hidden;
+  double radius = 0.0;         // of the input-output modes
+  double hidden_radius = 0.0;  // of the hidden modes
+  bool hidden_semisimple = true;  // no Jordan chain among the hidden modes on |z| = 1
   bool excluded = false;
 };
 
+double radius_of(const std::vector<std::complex<double>>& z) {
+  double r = 0.0;
+  for (const auto& zi : z) r = std::max(r, std::abs(zi));
+  return r;
+}
+
+// Eigenvalues within this distance belong to one multiple eigenvalue: round-off splits a
+// double eigenvalue of a Jordan block by ~sqrt(eps) = 1.5e-8.
+constexpr double kEigenvalueCluster = 1e-6;
+
+bool on_unit_circle(std::complex<double> z) {
+  return std::abs(std::abs(z) - 1.0) <= kDiscreteStabilityTolerance;
+}
+
+bool unit_circle_semisimple(const Eigen::MatrixXd& block) {
+  for (const auto& z : eigenvalues_of(block)) {
+    if (on_unit_circle(z) && !semisimple_at(block, z, kEigenvalueCluster)) return false;
+  }
+  return true;
+}
+
 Modes modes_of(const SampledLoop& loop) {
-  Eigen::MatrixXd Phi = loop.Phi;
+  Eigen::MatrixXd Phi = loop.Phi, Gamma = loop.Gamma;
+  Eigen::MatrixXd C(3, loop.Phi.cols());
+  C.row(0) = Eigen::RowVectorXd::Unit(loop.Phi.cols(), 0);
+  C.row(1) = loop.Cv;
+  C.row(2) = loop.CF;
   Modes m;
   if (loop.position_integrator_decoupled) {
     // Column 0 is e_0 exactly: drop x, whose eigenvalue is 1.
-    Phi = loop.Phi.bottomRightCorner(Phi.rows() - 1, Phi.cols() - 1);
+    const auto n1 = Phi.rows() - 1;
+    Phi = loop.Phi.bottomRightCorner(n1, n1);
+    Gamma = loop.Gamma.bottomRows(n1);
+    C = Eigen::MatrixXd(C.bottomRightCorner(2, n1));
     m.excluded = true;
   }
   if (Phi.rows() == 0) return m;
-  const Eigen::EigenSolver<Eigen::MatrixXd> solver(Phi, false);
-  for (int i = 0; i < Phi.rows(); ++i) {
-    const std::complex<double> z = solver.eigenvalues()(i);
-    m.eigenvalues.push_back(z);
-    m.radius = std::max(m.radius, std::abs(z));
+  const KalmanModes k = kalman_decomposition(Phi, Gamma, C);
+  m.eigenvalues = eigenvalues_of(k.minimal);
+  for (const auto* block : {&k.uncontrollable, &k.unobservable}) {
+    for (const auto& z : eigenvalues_of(*block)) m.hidden.push_back(z);
+    m.hidden_semisimple = m.hidden_semisimple && unit_circle_semisimple(*block);
   }
-  std::sort(m.eigenvalues.begin(), m.eigenvalues.end(),
+  std::sort(m.hidden.begin(), m.hidden.end(),
             [](const auto& a, const auto& b) { return std::abs(a) > std::abs(b); });
+  m.radius = radius_of(m.eigenvalues);
+  m.hidden_radius = radius_of(m.hidden);
   return m;
 }
 
 bool stable_radius(double radius) {
   return radius < 1.0 - kDiscreteStabilityTolerance;
+}
+
+// Stable: all modes decay. Marginal: the input-output modes decay and the hidden ones on the
+// unit circle neither grow nor decay. Anything else grows: an input-output mode on or outside
+// the circle, a hidden mode outside it, or a Jordan chain of hidden modes on it.
+enum class ModeClass { Stable, Marginal, Unstable };
+
+ModeClass classify(const Modes& m) {
+  if (!stable_radius(m.radius)) return ModeClass::Unstable;
+  if (stable_radius(m.hidden_radius)) return ModeClass::Stable;
+  if (m.hidden_radius <= 1.0 + kDiscreteStabilityTolerance && m.hidden_semisimple) {
+    return ModeClass::Marginal;
+  }
+  return ModeClass::Unstable;
 }
 
 std::string format_hz(double hz) {
@@ -232,12 +283,35 @@ SampledDataResult sampled_data_stability(const SampledPort& port) {
   result.eigenvalues = m.eigenvalues;
   result.spectral_radius = m.radius;
   result.integrator_mode_excluded = m.excluded;
-  char radius[64];
+  result.hidden_eigenvalues = m.hidden;
+  result.hidden_radius = m.hidden_radius;
+  char radius[64], hidden[64];
   std::snprintf(radius, sizeof radius, "%.9g", m.radius);
-  if (stable_radius(m.radius)) {
+  std::snprintf(hidden, sizeof hidden, "%.9g", m.hidden_radius);
+  const ModeClass c = classify(m);
+  if (c == ModeClass::Stable) {
     result.verdict = SampledVerdict::Stable;
     result.message =
         "stable at " + format_hz(port.sample_rate) + " (spectral radius " + radius + " < 1)";
+  } else if (c == ModeClass::Marginal) {
+    result.verdict = SampledVerdict::Marginal;
+    result.message = "marginally stable at " + format_hz(port.sample_rate) +
+                     ": the input-output modes decay (spectral radius " + radius +
+                     " < 1); a hidden mode with |z| = " + hidden +
+                     " that the commands do not excite or x, v, F do not see is a conserved "
+                     "combination of states (such as the environment's rest position): it "
+                     "keeps its initial value and the run stays bounded";
+  } else if (stable_radius(m.radius)) {
+    result.verdict =
+        result.continuous_stable ? SampledVerdict::UnstableSampled : SampledVerdict::UnstableContinuous;
+    result.message = "internally unstable at " + format_hz(port.sample_rate) +
+                     ": the input-output modes decay (spectral radius " + radius +
+                     " < 1) but a hidden mode (not excited by the commands or not seen by x, "
+                     "v, F) " +
+                     (m.hidden_radius > 1.0 + kDiscreteStabilityTolerance
+                          ? std::string("grows, |z| = ") + hidden
+                          : std::string("on |z| = 1 has a Jordan chain and grows like t")) +
+                     ": internal states blow up";
   } else if (result.continuous_stable) {
     result.verdict = SampledVerdict::UnstableSampled;
     result.message = "sampled-data instability: stable in continuous time but unstable at " +
@@ -257,7 +331,7 @@ namespace {
 
 bool stable_at(const SampledPort& port) {
   try {
-    return stable_radius(modes_of(build_sampled_loop(port)).radius);
+    return classify(modes_of(build_sampled_loop(port))) != ModeClass::Unstable;
   } catch (const InputError&) {
     return false;
   }

@@ -65,7 +65,13 @@ std::complex<double> sampled_response(const SampledLoop& loop, SampledOutput out
                                       ControlMode mode, double omega);
 
 enum class SampledVerdict {
-  Stable,              // every input-output mode inside the unit circle
+  Stable,              // every mode inside the unit circle
+  // Every input-output mode inside the unit circle, and a hidden mode (one that the commands
+  // do not excite or the outputs x, v, F do not see) on it, without a Jordan chain: a
+  // conserved combination of states, such as the environment's rest position when both the
+  // robot and the environment spring integrate the same velocity. It holds its initial
+  // value; the run stays bounded. Counts as passing.
+  Marginal,
   UnstableSampled,     // stable in continuous time, unstable at this rate: a failure
   UnstableContinuous,  // unstable already in continuous time (check-duality says so too)
   NotRealizable,       // Zm cannot be run by the controller
@@ -76,11 +82,20 @@ struct SampledDataResult {
   SampledVerdict verdict = SampledVerdict::NotRealizable;
   bool continuous_stable = false;  // roots of the reduced numerator of Zm + Ze (duality.h)
   double sample_rate = 0.0;        // Hz
-  double spectral_radius = 0.0;    // over the input-output modes
-  std::vector<std::complex<double>> eigenvalues;  // of Phi, the excluded integrator mode omitted
-  bool integrator_mode_excluded = false;          // the z = 1 of x = integral of v, see above
-  std::string message;                            // one sentence for the user; names the failure
-  bool ok() const { return verdict == SampledVerdict::Stable; }
+  double spectral_radius = 0.0;    // over the input-output modes (the minimal realisation)
+  // Of the minimal realisation from the commands to x, v, F (analysis/kalman_decomposition.h),
+  // largest |z| first; the excluded integrator mode omitted.
+  std::vector<std::complex<double>> eigenvalues;
+  // The modes the minimal realisation removed (uncontrollable from the commands, or not seen
+  // by x, v, F), largest |z| first; hidden_radius is their largest |z| (0 when none).
+  std::vector<std::complex<double>> hidden_eigenvalues;
+  double hidden_radius = 0.0;
+  bool integrator_mode_excluded = false;  // the z = 1 of x = integral of v, see above
+  std::string message;                    // one sentence for the user; names the failure
+  // Stable and marginally stable designs pass: the run stays bounded.
+  bool ok() const {
+    return verdict == SampledVerdict::Stable || verdict == SampledVerdict::Marginal;
+  }
 };
 
 // The verdict at port.sample_rate.

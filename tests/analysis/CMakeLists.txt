@@ -2,5 +2,5 @@ hic_add_gtest(NAME test_analysis_trace_diff
   SOURCES test_trace_reader.cpp test_trace_diff.cpp test_diff_report_format.cpp
   LIBS hic_analysis hic_io)
 hic_add_gtest(NAME test_analysis_closed_loop
-  SOURCES test_closed_loop.cpp test_sampled_data.cpp test_plot.cpp
+  SOURCES test_closed_loop.cpp test_sampled_data.cpp test_sampled_verdicts.cpp test_plot.cpp
   LIBS hic_analysis hic_io hic_engine)
