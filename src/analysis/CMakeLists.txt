@@ -5,6 +5,8 @@ target_sources(hic_analysis PRIVATE
   closed_loop.cpp
   sampled_data.cpp
   kalman_decomposition.cpp
+  design_checks.cpp
+  joint_space_analysis.cpp
   frequency_response.cpp
   analysis_report.cpp
   plot.cpp

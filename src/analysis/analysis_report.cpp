@@ -11,6 +11,7 @@
 namespace hic::analysis {
 
 bool AnalysisReport::ok() const {
+  if (joint_space && !joint_space->ok()) return false;
   for (const auto& a : axes) {
     if (!a.sampled.ok()) return false;
   }
@@ -22,6 +23,13 @@ AnalysisReport analyze_scenario(const scenario::Scenario& s, const AnalyzeOption
   report.scenario = s.name;
   report.plant = s.is_port() ? "port" : "revolute_prismatic";
   report.sample_rate = s.controller.sample_rate;
+  if (s.controller.joint_space()) {
+    report.sampled_model =
+        "none: a joint-space controller has no hybrid impedance ports (see joint-space "
+        "analysis)";
+    report.joint_space = analyze_joint_space(s);
+    return report;
+  }
   const auto ports = scenario_ports(s);
   if (s.is_port()) {
     report.sampled_model = "one-DOF port per axis with the plant's robot mass " +
@@ -140,6 +148,30 @@ void sampled_text(std::ostream& out, const AxisAnalysis& a) {
   if (!a.edges.note.empty()) out << "    (" << a.edges.note << ")\n";
 }
 
+void joint_space_text(std::ostream& out, const JointSpaceAnalysis& j) {
+  out << "joint-space controller " << j.controller
+      << ": no hybrid impedance ports; analysed from the design alone\n";
+  for (const auto& joint : j.joints) {
+    out << "\njoint " << joint.joint << '\n';
+    for (const auto& l : joint.loops) {
+      out << "  " << l.name << ": " << l.equation << ", poles (rad/s) " << roots_text(l.poles)
+          << (l.stable ? ": stable" : ": NOT stable") << '\n';
+    }
+    if (joint.sampled_spectral_radius) {
+      out << "  error dynamics sampled at " << num(j.sample_rate)
+          << " Hz (torque held): spectral radius " << num(*joint.sampled_spectral_radius, 9)
+          << (*joint.sampled_spectral_radius < 1.0 ? " < 1: stable" : " >= 1: NOT stable")
+          << '\n';
+    }
+  }
+  if (!j.reaching.empty()) out << '\n' << j.reaching << '\n';
+  out << "\nnot analysed (simulate with hic-sim run):\n";
+  for (const auto& n : j.not_analysed) out << "  - " << n << '\n';
+  out << "\njoint-space verdict: "
+      << (j.ok() ? "the analysed loops are stable" : "FAILED: a loop above is not stable")
+      << '\n';
+}
+
 }  // namespace
 
 std::string format_report_text(const AnalysisReport& r) {
@@ -158,9 +190,19 @@ std::string format_report_text(const AnalysisReport& r) {
     sampled_text(out, a);
   }
   out << '\n';
+  if (r.joint_space) {
+    joint_space_text(out, *r.joint_space);
+    return out.str();
+  }
   if (r.ok()) {
+    int marginal = 0;
+    for (const auto& a : r.axes) marginal += a.sampled.verdict == SampledVerdict::Marginal;
     out << "sampled-data verdict: every stage and axis is stable at " << num(r.sample_rate)
-        << " Hz\n";
+        << " Hz";
+    if (marginal) {
+      out << " (" << marginal << " marginally: a conserved mode that no command excites)";
+    }
+    out << '\n';
   } else {
     out << "sampled-data verdict: FAILED\n";
     for (const auto& a : r.axes) {
@@ -239,6 +281,32 @@ nlohmann::json sampled_json(const AxisAnalysis& a) {
           {"edges_note", a.edges.note}};
 }
 
+nlohmann::json joint_space_json(const JointSpaceAnalysis& j) {
+  nlohmann::json joints = nlohmann::json::array();
+  for (const auto& joint : j.joints) {
+    nlohmann::json loops = nlohmann::json::array();
+    for (const auto& l : joint.loops) {
+      loops.push_back({{"name", l.name},
+                       {"characteristic_polynomial", l.equation},
+                       {"poles", complex_list(l.poles)},
+                       {"stable", l.stable}});
+    }
+    joints.push_back({{"joint", joint.joint},
+                      {"loops", loops},
+                      {"sampled_spectral_radius", joint.sampled_spectral_radius
+                                                      ? nlohmann::json(*joint.sampled_spectral_radius)
+                                                      : nlohmann::json(nullptr)},
+                      {"ok", joint.ok()}});
+  }
+  return {{"controller", j.controller},
+          {"joints", joints},
+          {"reaching_condition", j.reaching_ok ? nlohmann::json{{"ok", *j.reaching_ok},
+                                                                {"message", j.reaching}}
+                                               : nlohmann::json(nullptr)},
+          {"not_analysed", j.not_analysed},
+          {"ok", j.ok()}};
+}
+
 }  // namespace
 
 nlohmann::json report_to_json(const AnalysisReport& r) {
@@ -260,8 +328,12 @@ nlohmann::json report_to_json(const AnalysisReport& r) {
                     {"transfer_functions", transfers},
                     {"sampled_data", sampled_json(a)}});
   }
-  return {{"scenario", r.scenario},           {"plant", r.plant}, {"sample_rate", r.sample_rate},
-          {"sampled_model", r.sampled_model}, {"ok", r.ok()},     {"axes", axes}};
+  nlohmann::json out = {{"scenario", r.scenario},           {"plant", r.plant},
+                        {"sample_rate", r.sample_rate},     {"sampled_model", r.sampled_model},
+                        {"coefficient_order", kCoefficientOrder}, {"ok", r.ok()},
+                        {"axes", axes}};
+  if (r.joint_space) out["joint_space"] = joint_space_json(*r.joint_space);
+  return out;
 }
 
 BodeTable bode_table(const AnalysisReport& r, const std::vector<double>& omega, bool sampled) {

@@ -9,6 +9,7 @@
 
 #include "analysis/closed_loop.h"
 #include "analysis/frequency_response.h"
+#include "analysis/joint_space_analysis.h"
 #include "analysis/sampled_data.h"
 #include "scenario/scenario.h"
 
@@ -38,8 +39,10 @@ struct AnalysisReport {
   std::string sampled_model;  // how the sampled-data port was formed (effective masses)
   double sample_rate = 0.0;   // Hz
   std::vector<AxisAnalysis> axes;
-  // Every sampled-data verdict is Stable (continuous instability and unrealisable designs
-  // fail too).
+  // Joint-space controllers (VSMFC, computed torque): no ports; what the design alone tells.
+  std::optional<JointSpaceAnalysis> joint_space;
+  // Every sampled-data verdict passes (stable or marginally stable; continuous instability
+  // and unrealisable designs fail), and so does the joint-space analysis, if any.
   bool ok() const;
 };
 

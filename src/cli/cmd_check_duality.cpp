@@ -13,6 +13,7 @@
 #include "algebra/duality.h"
 #include "algebra/impedance_parser.h"
 #include "algebra/polynomial.h"
+#include "analysis/design_checks.h"
 #include "analysis/sampled_data.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
@@ -69,28 +70,16 @@ Check make_check(std::optional<std::string> stage, int axis, std::string environ
   return check;
 }
 
+// The library's checks (analysis/design_checks.h), the same that `run` performs.
 std::vector<Check> checks_of_scenario(const CheckDualityOptions& options) {
   const auto scenario =
       io::load_scenario(options.scenario, io::parse_parameter_assignments(options.parameters));
   std::vector<Check> checks;
-  for (const auto& stage : scenario.stages) {
-    for (std::size_t i = 0; i < stage.axes.size(); ++i) {
-      const auto& axis = stage.axes[i];
-      checks.push_back(make_check(stage.name, static_cast<int>(i) + 1, axis.environment.text,
-                                  axis.environment.Z, axis.manipulator.text, axis.manipulator.Z,
-                                  axis.mode));
-    }
-  }
-  // scenario_ports comes in the same stage-major order as the checks above.
-  const auto ports = analysis::scenario_ports(scenario);
-  for (std::size_t k = 0; k < checks.size() && k < ports.size(); ++k) {
-    Check& c = checks[k];
-    if (!c.result.realizable) continue;
-    c.sampled = analysis::sampled_data_stability(ports[k].port);
-    if (!c.sampled->ok()) {
-      const std::string where = "stage '" + *c.stage + "', axis " + std::to_string(c.axis) + ": ";
-      c.reason += (c.reason.empty() ? where : "; ") + c.sampled->message;
-    }
+  for (auto& a : analysis::check_design(scenario).axes) {
+    checks.push_back({a.stage, a.axis, std::move(a.environment_text),
+                      std::move(a.manipulator_text), std::move(a.environment),
+                      std::move(a.manipulator), std::move(a.duality), std::move(a.reason),
+                      std::move(a.sampled)});
   }
   return checks;
 }
@@ -148,6 +137,7 @@ nlohmann::json to_json(const std::vector<Check>& checks, bool ok) {
                                               {"stable", c.sampled->ok()},
                                               {"sample_rate", c.sampled->sample_rate},
                                               {"spectral_radius", c.sampled->spectral_radius},
+                                              {"hidden_spectral_radius", c.sampled->hidden_radius},
                                               {"message", c.sampled->message}}
                              : nlohmann::json(nullptr)},
         {"poles", poles},

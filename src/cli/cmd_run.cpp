@@ -3,6 +3,7 @@
 #include <memory>
 #include <optional>
 
+#include "analysis/design_checks.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
 #include "cli/guarded.h"
@@ -22,6 +23,7 @@ struct RunOptions {
   int every = 0;  // 0: the scenario's output.every
   std::vector<std::string> params;
   bool json = false;
+  bool strict = false;  // a failed design check refuses the run
 };
 
 class WriterSink final : public sim::TraceSink {
@@ -39,9 +41,18 @@ int run_scenario(const RunOptions& o) {
   const scenario::ParameterMap overrides = io::parse_parameter_assignments(o.params);
   const scenario::Scenario s = o.scenario.empty() ? io::load_default_scenario(overrides)
                                                   : io::load_scenario(o.scenario, overrides);
+  // The checks of check-duality first (analysis/design_checks.h): warnings, or a refusal.
+  const analysis::DesignCheckReport checks = analysis::check_design(s);
+  if (o.strict && !checks.ok()) {
+    for (const auto& a : checks.axes) {
+      if (!a.ok()) std::cerr << "hic-sim: design check failed: " << a.reason << '\n';
+    }
+    std::cerr << "hic-sim: --strict: not running (see hic-sim check-duality)\n";
+    return kExitFailed;
+  }
   sim::Simulation simulation(s);
 
-  io::RunContext context{s.name, s.file, "", true};
+  io::RunContext context{s.name, s.file, "", true, checks.summary()};
   std::optional<io::TraceWriter> writer;
   std::optional<WriterSink> sink;
   if (!o.no_trace) {
@@ -89,12 +100,17 @@ void setup_run(CLI::App& app, int& exit_code) {
       ->check(CLI::PositiveNumber);
   sub->add_option("--param", options->params, "Override a scenario parameter: NAME=VALUE");
   sub->add_flag("--json", options->json, "Print the summary as JSON");
+  sub->add_flag("--strict", options->strict,
+                "Refuse to run (exit 1) when a design check of check-duality fails");
   sub->footer(
       "Examples:\n"
       "  hic-sim run scenarios/fig5_resistive_position.json -o fig5.csv\n"
       "  hic-sim run scenarios/fig6_capacitive_notch.json --param w=40 --json -o -\n"
       "  hic-sim run            # the built-in peg-in-the-hole task\n"
-      "Exit status: 0 completed, 1 the run failed (timeout, divergence, solver),\n"
+      "Before integrating, run performs the checks of check-duality (duality,\n"
+      "realisability, stability, sampled-data stability) and reports failures as warnings.\n"
+      "Exit status: 0 completed, 1 the run failed (timeout, divergence, solver) or, with\n"
+      "--strict, a design check failed,\n"
       "2 invalid scenario or option, 3 the trace could not be written.\n"
       "A failed run keeps its trace as FILE.incomplete.");
   sub->callback(

@@ -59,6 +59,19 @@ void print_joint(std::ostream& out, const sim::JointSummary& j, std::size_t i) {
   out << '\n';
 }
 
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+void print_checks(std::ostream& out, const DesignChecks& c) {
+  if (!c.note.empty()) out << "checks    " << c.note << '\n';
+  if (!c.passed.empty()) out << "checks    passed: " << joined(c.passed) << '\n';
+  if (!c.failed.empty()) out << "checks    FAILED: " << joined(c.failed) << '\n';
+  for (const auto& w : c.warnings) out << "warning   design check: " << w << '\n';
+}
+
 }  // namespace
 
 nlohmann::json run_report_json(const sim::RunSummary& s, const RunContext& c) {
@@ -88,6 +101,14 @@ nlohmann::json run_report_json(const sim::RunSummary& s, const RunContext& c) {
   j["plant"] = nlohmann::json::object();
   for (const auto& [name, value] : s.plant_values) j["plant"][name] = number(value);
   j["warnings"] = s.warnings;
+  if (c.checks.performed) {
+    j["design_checks"] = {{"ok", c.checks.failed.empty()},
+                          {"passed", c.checks.passed},
+                          {"failed", c.checks.failed},
+                          {"warnings", c.checks.warnings},
+                          {"note", c.checks.note}};
+    for (const auto& w : c.checks.warnings) j["warnings"].push_back("design check: " + w);
+  }
   j["solver"] = {{"steps", s.solver.steps},
                  {"rhs_evaluations", s.solver.rhs_evaluations},
                  {"restarts", s.solver.restarts},
@@ -126,6 +147,7 @@ void print_run_report(std::ostream& out, const sim::RunSummary& s, const RunCont
   for (std::size_t i = 0; i < s.joints.size(); ++i) print_joint(out, s.joints[i], i);
   for (const auto& [name, value] : s.plant_values)
     out << "plant     " << name << " = " << fixed(value) << '\n';
+  if (c.checks.performed) print_checks(out, c.checks);
   for (const auto& w : s.warnings) out << "warning   " << w << '\n';
   out << "solver    " << s.solver.steps << " steps, " << s.solver.rhs_evaluations
       << " RHS evaluations, " << s.solver.restarts << " restarts, " << s.solver.root_returns
