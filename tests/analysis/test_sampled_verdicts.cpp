@@ -9,6 +9,7 @@
 
 #include "../sim/sim_test_support.h"
 #include "algebra/impedance_parser.h"
+#include "analysis/joint_space_analysis.h"
 #include "analysis/kalman_decomposition.h"
 #include "analysis/sampled_data.h"
 
@@ -181,6 +182,42 @@ TEST(SampledVerdicts, VerdictAgreesWithTheSimulatorOverASetOfDesigns) {
   // the set spans both verdicts
   EXPECT_GE(stable, 3);
   EXPECT_GE(unstable, 3);
+}
+
+// --- joint-space controllers (issue 11, item 4) ---------------------------------------------
+
+// Computed torque's sampled error loop e_dd = -Kp e - Kd e_d (torque held) is the port loop of
+// a free unit mass under Zm = s + Kd + Kp/s (M = m_r = 1, Ze = 0): two independent
+// constructions of the same Phi, so the same spectral radius to round-off.
+TEST(JointSpaceAnalysis, ComputedTorqueErrorLoopMatchesTheEquivalentPort) {
+  for (double Kp : {100.0, 30000.0, 50000.0}) {
+    const auto s = io::load_scenario(HIC_SOURCE_DIR "/scenarios/computed_torque_free_space.json",
+                                     {{"Kp", Kp}});
+    const JointSpaceAnalysis j = analyze_joint_space(s);
+    ASSERT_EQ(j.joints.size(), 2u);
+    ASSERT_TRUE(j.joints[0].sampled_spectral_radius.has_value());
+    const auto r = sampled_data_stability(
+        port("0", "s + 20 + " + std::to_string(Kp) + "/s", ControlMode::Position, 1000.0));
+    EXPECT_NEAR(*j.joints[0].sampled_spectral_radius, r.spectral_radius, 1e-12) << Kp;
+    EXPECT_EQ(j.ok(), r.ok()) << Kp;  // Kp > 2 Kd / T = 40000 fails
+    EXPECT_EQ(j.ok(), Kp < 40000.0) << Kp;
+    // continuous error poles s^2 + 20 s + Kp: stable for every Kp > 0
+    EXPECT_TRUE(j.joints[0].loops[1].stable);
+  }
+}
+
+TEST(JointSpaceAnalysis, VsmfcReportsReferenceSlidingAndReaching) {
+  const auto s = io::load_scenario(HIC_SOURCE_DIR "/scenarios/vsmfc_free_space.json");
+  const JointSpaceAnalysis j = analyze_joint_space(s);
+  EXPECT_EQ(j.controller, "vsmfc");
+  ASSERT_EQ(j.joints.size(), 2u);
+  // reference model wn = 10, zeta = 1: a double pole at -10; sliding s + c, c = 20
+  for (const auto& p : j.joints[0].loops[0].poles) EXPECT_NEAR(std::abs(p + 10.0), 0.0, 1e-6);
+  EXPECT_NEAR(j.joints[0].loops[1].poles[0].real(), -20.0, 1e-12);
+  ASSERT_TRUE(j.reaching_ok.has_value());
+  EXPECT_TRUE(*j.reaching_ok);
+  EXPECT_FALSE(j.not_analysed.empty());
+  EXPECT_TRUE(j.ok());
 }
 
 }  // namespace
