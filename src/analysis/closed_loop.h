@@ -1,7 +1,7 @@
 #pragma once
 // The closed-loop transfer functions of one port (section III-C/D/E) and what a control
 // engineer reads off them: poles, zeros, DC gain, the dominant poles' natural frequency and
-// damping ratio, bandwidth. Sign convention of paper-notes.md: F = Ze (v - v_e).
+// damping ratio, bandwidth. Sign convention of docs/paper-errata.md: F = Ze (v - v_e).
 //   position (Norton):   v/v_m = Zm/(Zm+Ze) (eqs. 6, 14),  v/F_e = 1/(Zm+Ze) (eq. 14)
 //   force (Thevenin):    F/F_m = Ze/(Zm+Ze) (eqs. 8, 19),  F/v_e = -Ze Zm/(Zm+Ze) (eq. 19),
 //                        v/v_e = Ze/(Zm+Ze) (eq. 13, sign corrected)

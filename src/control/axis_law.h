@@ -5,7 +5,7 @@
 //   force:     a = -M^-1 Zrem v + M^-1 (F_m - F)                               (eq. 23)
 // A simple pole of Zrem at s = 0, K0/s, acts on the measured position (x_m - x in position
 // mode, x - x_entry in force mode) instead of an integral of velocities that drifts
-// (paper-notes.md); the rest of Zrem is a discrete filter (Tustin by default, prewarped at
+// (docs/paper-errata.md); the rest of Zrem is a discrete filter (Tustin by default, prewarped at
 // the natural frequency of its least damped pole pair, so a notch stays exactly at w).
 #include <string>
 

@@ -143,7 +143,7 @@ struct PortPlant {
   std::vector<PortEnvironment> environment;  // one per axis
 };
 
-// The revolute-prismatic arm of Fig. 11 (paper-notes.md, docs/arm-model.md).
+// The revolute-prismatic arm of Fig. 11 (docs/paper-errata.md, docs/arm-model.md).
 struct ArmModelParameters {
   double I1 = 0.0;  // kg m^2, link-1 inertia about joint 1
   double m2 = 0.0;  // kg, point mass at the end of the prismatic link

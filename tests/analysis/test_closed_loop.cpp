@@ -1,4 +1,4 @@
-// Closed loops of a port against closed forms (eqs. 6, 10, 13, 14, 19; paper-notes.md).
+// Closed loops of a port against closed forms (eqs. 6, 10, 13, 14, 19; docs/paper-errata.md).
 #include <gtest/gtest.h>
 
 #include <cmath>

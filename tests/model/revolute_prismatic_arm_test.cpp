@@ -1,5 +1,5 @@
 // The revolute-prismatic arm against independent references: the printed eq. (28), the
-// closed-form task bias of paper-notes.md, finite differences of the kinematics and of a
+// closed-form task bias of docs/paper-errata.md, finite differences of the kinematics and of a
 // Lagrangian written in Cartesian terms, identities (C(q, 0) = 0, dM/dt - 2C skew), energy
 // conservation under RK4, and the inner loop giving xdd = a.
 #include "model/revolute_prismatic_arm.h"
@@ -54,7 +54,7 @@ TEST(RevolutePrismaticArm, TaskInertiaEqualsPrintedEq28) {
 }
 
 TEST(RevolutePrismaticArm, TaskBiasEqualsClosedForm) {
-  // h = (2 I1 q1d q2d sin q1 / q2^2, -2 I1 q1d q2d cos q1 / q2^2 + m2 g)   (paper-notes.md)
+  // h = (2 I1 q1d q2d sin q1 / q2^2, -2 I1 q1d q2d cos q1 / q2^2 + m2 g)   (docs/paper-errata.md)
   Sampler s;
   for (int i = 0; i < kSamples; ++i) {
     const Vector2d q = s.q(), qd = s.qd();

@@ -26,7 +26,7 @@ struct DualityCase {
   std::string mode;  // control mode of the manipulator under test
   std::string Zm;    // its impedance
   bool dual;         // what the duality table says
-  double expected;   // the unit-step error by hand (the table of paper-notes.md)
+  double expected;   // the unit-step error by hand (the table of docs/paper-errata.md)
 };
 
 std::vector<DualityCase> cases() {

@@ -1,6 +1,6 @@
 // Fig. 6 / eq. (13): with the notch impedance Zm = M s + B (s + w)^2/(s^2 + w^2) under force
 // control and F_m = 0, the port moves with v = Ze/(Zm + Ze) v_e (sign corrected,
-// paper-notes.md). Zm(jw) is infinite, so a vibration of the surface at w does not reach the
+// docs/paper-errata.md). Zm(jw) is infinite, so a vibration of the surface at w does not reach the
 // manipulator, while a slow motion is followed.
 //
 // The discrete notch is exact: Tustin prewarped at w puts the filter's poles on the unit

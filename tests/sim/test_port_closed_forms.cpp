@@ -191,7 +191,7 @@ std::vector<FrequencyCase> frequency_cases(double w) {
        10.0,
        [](cd s) { return fig2c_ze(s) / (fig2c_zm(s) + fig2c_ze(s)); },
        0.7},
-      // F = -Ze Zm/(Zm + Ze) v_e (eq. 19, second term, sign of paper-notes.md)
+      // F = -Ze Zm/(Zm + Ze) v_e (eq. 19, second term, sign of docs/paper-errata.md)
       {"fig6 F/v_e",
        {{"impedance", "20 + 2000/s"}, {"velocity", sine(0.01, w)}},
        port_axis("force", "s + 50", {{"F", 0.0}}),
