@@ -66,14 +66,18 @@ int run_analyze(const AnalyzeCliOptions& cli) {
 constexpr const char* kFooter =
     R"(For each stage and axis: Ze, Zm, the port's closed loops (position: v/v_m, v/F_e;
 force: F/F_m, F/v_e, v/v_e), poles, zeros, DC gain, dominant poles, bandwidth, and the
-sampled-data verdict at the controller rate with the realisation the simulator runs.
-See docs/analysis.md.
+sampled-data verdict at the controller rate with the realisation the simulator runs
+(decided on the minimal realisation: a conserved mode that no command excites is
+"marginally stable" and passes). For joint-space controllers (VSMFC, computed torque): the
+reference model, sliding or error dynamics and reaching condition, and what is not analysed.
+JSON polynomial coefficients are highest power first. See docs/analysis.md.
 Examples:
   hic-sim analyze scenarios/fig6_capacitive_notch.json
   hic-sim analyze scenarios/fig6_capacitive_notch.json --csv fig6.csv --from 1 --to 1000
   hic-sim analyze scenarios/fig5_resistive_position.json --json
-Exit status: 0 every loop stable at the controller rate, 1 some loop unstable (in continuous
-time or only when sampled) or not realisable, 2 bad input or option, 3 I/O error.)";
+Exit status: 0 every loop stable (or marginally stable) at the controller rate, or every
+analysed joint-space loop stable; 1 some loop unstable (in continuous time or only when
+sampled) or not realisable; 2 bad input or option; 3 I/O error.)";
 
 }  // namespace
 
