@@ -11,6 +11,7 @@
 namespace hic::analysis {
 
 bool AnalysisReport::ok() const {
+  if (joint_space && !joint_space->ok()) return false;
   for (const auto& a : axes) {
     if (!a.sampled.ok()) return false;
   }
@@ -22,6 +23,13 @@ AnalysisReport analyze_scenario(const scenario::Scenario& s, const AnalyzeOption
   report.scenario = s.name;
   report.plant = s.is_port() ? "port" : "revolute_prismatic";
   report.sample_rate = s.controller.sample_rate;
+  if (s.controller.joint_space()) {
+    report.sampled_model =
+        "none: a joint-space controller has no hybrid impedance ports (see joint-space "
+        "analysis)";
+    report.joint_space = analyze_joint_space(s);
+    return report;
+  }
   const auto ports = scenario_ports(s);
   if (s.is_port()) {
     report.sampled_model = "one-DOF port per axis with the plant's robot mass " +
@@ -119,6 +127,13 @@ void sampled_text(std::ostream& out, const AxisAnalysis& a) {
     out << (i ? ", " : "") << num(std::abs(a.sampled.eigenvalues[i]), 9);
   }
   out << '\n';
+  if (!a.sampled.hidden_eigenvalues.empty()) {
+    out << "    hidden modes |z| (not excited by the commands or not seen by x, v, F): ";
+    for (std::size_t i = 0; i < a.sampled.hidden_eigenvalues.size(); ++i) {
+      out << (i ? ", " : "") << num(std::abs(a.sampled.hidden_eigenvalues[i]), 9);
+    }
+    out << '\n';
+  }
   if (a.sampled.integrator_mode_excluded) {
     out << "    z = 1 of the position x = integral of v excluded (no position feedback: no "
            "input-output map sees it)\n";
@@ -131,6 +146,30 @@ void sampled_text(std::ostream& out, const AxisAnalysis& a) {
         << " N/m (Ke = " << num(*a.edges.stiffness, 4) << " N/m)\n";
   }
   if (!a.edges.note.empty()) out << "    (" << a.edges.note << ")\n";
+}
+
+void joint_space_text(std::ostream& out, const JointSpaceAnalysis& j) {
+  out << "joint-space controller " << j.controller
+      << ": no hybrid impedance ports; analysed from the design alone\n";
+  for (const auto& joint : j.joints) {
+    out << "\njoint " << joint.joint << '\n';
+    for (const auto& l : joint.loops) {
+      out << "  " << l.name << ": " << l.equation << ", poles (rad/s) " << roots_text(l.poles)
+          << (l.stable ? ": stable" : ": NOT stable") << '\n';
+    }
+    if (joint.sampled_spectral_radius) {
+      out << "  error dynamics sampled at " << num(j.sample_rate)
+          << " Hz (torque held): spectral radius " << num(*joint.sampled_spectral_radius, 9)
+          << (*joint.sampled_spectral_radius < 1.0 ? " < 1: stable" : " >= 1: NOT stable")
+          << '\n';
+    }
+  }
+  if (!j.reaching.empty()) out << '\n' << j.reaching << '\n';
+  out << "\nnot analysed (simulate with hic-sim run):\n";
+  for (const auto& n : j.not_analysed) out << "  - " << n << '\n';
+  out << "\njoint-space verdict: "
+      << (j.ok() ? "the analysed loops are stable" : "FAILED: a loop above is not stable")
+      << '\n';
 }
 
 }  // namespace
@@ -151,9 +190,19 @@ std::string format_report_text(const AnalysisReport& r) {
     sampled_text(out, a);
   }
   out << '\n';
+  if (r.joint_space) {
+    joint_space_text(out, *r.joint_space);
+    return out.str();
+  }
   if (r.ok()) {
+    int marginal = 0;
+    for (const auto& a : r.axes) marginal += a.sampled.verdict == SampledVerdict::Marginal;
     out << "sampled-data verdict: every stage and axis is stable at " << num(r.sample_rate)
-        << " Hz\n";
+        << " Hz";
+    if (marginal) {
+      out << " (" << marginal << " marginally: a conserved mode that no command excites)";
+    }
+    out << '\n';
   } else {
     out << "sampled-data verdict: FAILED\n";
     for (const auto& a : r.axes) {
@@ -182,6 +231,13 @@ nlohmann::json limit_json(const Limit& l) {
   return l.value > 0 ? "inf" : "-inf";
 }
 
+// Highest power first, as the impedance DSL writes them and as MATLAB, python-control and
+// scipy.signal (tf, np.roots, np.polyval) take them; the JSON names the order beside them.
+std::vector<double> highest_first(const Polynomial& p) {
+  const auto& c = p.coefficients();
+  return {c.rbegin(), c.rend()};
+}
+
 nlohmann::json transfer_json(const TransferAnalysis& t) {
   nlohmann::json dominant = nlohmann::json::array();
   for (const auto& d : t.dominant) {
@@ -193,8 +249,9 @@ nlohmann::json transfer_json(const TransferAnalysis& t) {
           {"equation", t.tf.equation},
           {"unit", t.tf.unit},
           {"transfer_function", t.tf.H.to_string(17)},
-          {"numerator", t.tf.H.num().coefficients()},
-          {"denominator", t.tf.H.den().coefficients()},
+          {"coefficient_order", kCoefficientOrder},
+          {"numerator", highest_first(t.tf.H.num())},
+          {"denominator", highest_first(t.tf.H.den())},
           {"poles", complex_list(t.poles)},
           {"zeros", complex_list(t.zeros)},
           {"dc_gain", limit_json(t.dc_gain)},
@@ -214,12 +271,40 @@ nlohmann::json sampled_json(const AxisAnalysis& a) {
           {"continuous_stable", a.sampled.continuous_stable},
           {"spectral_radius", number_or_null(a.sampled.spectral_radius)},
           {"eigenvalues", complex_list(a.sampled.eigenvalues)},
+          {"hidden_eigenvalues", complex_list(a.sampled.hidden_eigenvalues)},
+          {"hidden_spectral_radius", number_or_null(a.sampled.hidden_radius)},
           {"integrator_mode_excluded", a.sampled.integrator_mode_excluded},
           {"message", a.sampled.message},
           {"min_sample_rate", optional_json(a.edges.min_sample_rate)},
           {"stiffness", optional_json(a.edges.stiffness)},
           {"max_stiffness", optional_json(a.edges.max_stiffness)},
           {"edges_note", a.edges.note}};
+}
+
+nlohmann::json joint_space_json(const JointSpaceAnalysis& j) {
+  nlohmann::json joints = nlohmann::json::array();
+  for (const auto& joint : j.joints) {
+    nlohmann::json loops = nlohmann::json::array();
+    for (const auto& l : joint.loops) {
+      loops.push_back({{"name", l.name},
+                       {"characteristic_polynomial", l.equation},
+                       {"poles", complex_list(l.poles)},
+                       {"stable", l.stable}});
+    }
+    joints.push_back({{"joint", joint.joint},
+                      {"loops", loops},
+                      {"sampled_spectral_radius", joint.sampled_spectral_radius
+                                                      ? nlohmann::json(*joint.sampled_spectral_radius)
+                                                      : nlohmann::json(nullptr)},
+                      {"ok", joint.ok()}});
+  }
+  return {{"controller", j.controller},
+          {"joints", joints},
+          {"reaching_condition", j.reaching_ok ? nlohmann::json{{"ok", *j.reaching_ok},
+                                                                {"message", j.reaching}}
+                                               : nlohmann::json(nullptr)},
+          {"not_analysed", j.not_analysed},
+          {"ok", j.ok()}};
 }
 
 }  // namespace
@@ -243,8 +328,12 @@ nlohmann::json report_to_json(const AnalysisReport& r) {
                     {"transfer_functions", transfers},
                     {"sampled_data", sampled_json(a)}});
   }
-  return {{"scenario", r.scenario},           {"plant", r.plant}, {"sample_rate", r.sample_rate},
-          {"sampled_model", r.sampled_model}, {"ok", r.ok()},     {"axes", axes}};
+  nlohmann::json out = {{"scenario", r.scenario},           {"plant", r.plant},
+                        {"sample_rate", r.sample_rate},     {"sampled_model", r.sampled_model},
+                        {"coefficient_order", kCoefficientOrder}, {"ok", r.ok()},
+                        {"axes", axes}};
+  if (r.joint_space) out["joint_space"] = joint_space_json(*r.joint_space);
+  return out;
 }
 
 BodeTable bode_table(const AnalysisReport& r, const std::vector<double>& omega, bool sampled) {

@@ -9,10 +9,15 @@
 
 #include "analysis/closed_loop.h"
 #include "analysis/frequency_response.h"
+#include "analysis/joint_space_analysis.h"
 #include "analysis/sampled_data.h"
 #include "scenario/scenario.h"
 
 namespace hic::analysis {
+
+// The order of the polynomial coefficients in report_to_json ("numerator", "denominator"):
+// highest power of s first, the convention of the DSL, MATLAB, python-control and scipy.
+inline constexpr const char* kCoefficientOrder = "highest power first";
 
 struct AxisAnalysis {
   std::string stage;
@@ -34,8 +39,10 @@ struct AnalysisReport {
   std::string sampled_model;  // how the sampled-data port was formed (effective masses)
   double sample_rate = 0.0;   // Hz
   std::vector<AxisAnalysis> axes;
-  // Every sampled-data verdict is Stable (continuous instability and unrealisable designs
-  // fail too).
+  // Joint-space controllers (VSMFC, computed torque): no ports; what the design alone tells.
+  std::optional<JointSpaceAnalysis> joint_space;
+  // Every sampled-data verdict passes (stable or marginally stable; continuous instability
+  // and unrealisable designs fail), and so does the joint-space analysis, if any.
   bool ok() const;
 };
 

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 
+#include "analysis/design_checks.h"
 #include "cli/commands.h"
 #include "cli/common_options.h"
 #include "cli/exit_codes.h"
@@ -32,6 +33,7 @@ struct RunOptions {
   std::string summary;  // empty: stdout (stderr when the trace is on stdout); "-": stdout
   CommonOptions common;
   bool allow_long = false;  // lifts io/run_size.h's limits
+  bool strict = false;  // a failed design check refuses the run
 };
 
 // The summary is a result: on stdout, unless the trace takes stdout (-o -); then on stderr,
@@ -115,6 +117,15 @@ void check_run_size(const scenario::Scenario& s, std::size_t columns, int every,
 
 int run_scenario(const RunOptions& o) {
   const scenario::Scenario s = load_scenario_arg(o.scenario, o.params);
+  // The checks of check-duality first (analysis/design_checks.h): warnings, or a refusal.
+  const analysis::DesignCheckReport checks = analysis::check_design(s);
+  if (o.strict && !checks.ok()) {
+    for (const auto& a : checks.axes) {
+      if (!a.ok()) std::cerr << "hic-sim: design check failed: " << a.reason << '\n';
+    }
+    std::cerr << "hic-sim: --strict: not running (see hic-sim check-duality)\n";
+    return kExitFailed;
+  }
   sim::Simulation simulation(s);
   for (const auto& [name, value] : s.parameters) {
     verbose_note(o.common, "parameter " + name + " = " + std::to_string(value));
@@ -125,7 +136,7 @@ int run_scenario(const RunOptions& o) {
   const int every = o.every > 0 ? o.every : s.output.every;
   if (!o.allow_long) check_run_size(s, simulation.trace_columns().size(), every, !o.no_trace);
 
-  io::RunContext context{s.name, s.file, "", true};
+  io::RunContext context{s.name, s.file, "", true, checks.summary()};
   std::optional<io::TraceWriter> writer;
   std::optional<WriterSink> sink;
   if (!o.no_trace) {
@@ -205,16 +216,20 @@ void setup_run(CLI::App& app, int& exit_code) {
                   "trace is on stdout (-o -)")
       ->type_name("FILE");
   add_common_options(sub, options->common);
+  sub->add_flag("--strict", options->strict,
+                "Refuse to run (exit 1) when a design check of check-duality fails");
   sub->footer(
       "Examples:\n"
       "  hic-sim run scenarios/fig5_resistive_position.json -o fig5.csv\n"
       "  hic-sim run scenarios/fig6_capacitive_notch.json --param w=40 --json -o -\n"
       "  hic-sim run            # the built-in peg-in-the-hole task\n"
       "  hic-sim run - -o - < fig5.json > fig5.csv   # stdin to stdout; summary on stderr\n"
-      "Exit status: 0 completed, 1 the run failed (timeout, divergence, solver),\n"
-      "2 invalid scenario or option, or a run above the size limits (see --allow-long),\n"
-      "3 the trace could not be written, 130/143 stopped by SIGINT/SIGTERM.\n"
-      "A failed or interrupted run keeps its trace as FILE.incomplete.");
+      "Before integrating, run performs the checks of check-duality (duality,\n"
+      "realisability, stability, sampled-data stability) and reports failures as warnings.\n"
+      "Exit status: 0 completed, 1 the run failed (timeout, divergence, solver) or, with\n"
+      "--strict, a design check failed, 2 invalid scenario or option, or a run above the\n"
+      "size limits (see --allow-long), 3 the trace could not be written, 130/143 stopped\n"
+      "by SIGINT/SIGTERM. A failed or interrupted run keeps its trace as FILE.incomplete.");
   sub->callback(
       [options, &exit_code]() { exit_code = guarded([&] { return run_scenario(*options); }); });
 }
