@@ -19,6 +19,10 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.9 REQUIRED)
 find_package(valijson REQUIRED)
 find_package(muparser REQUIRED)
+# Serial chains from URDF (src/model/urdf_chain.h): urdfdom parses, Orocos KDL does the dynamics.
+# Debian's orocos_kdl config defines no imported target, only orocos_kdl_LIBRARIES.
+find_package(urdfdom REQUIRED)
+find_package(orocos_kdl REQUIRED)
 
 # Warnings apply to our targets only (not to global flags): see hic_warnings.
 add_library(hic_warnings INTERFACE)

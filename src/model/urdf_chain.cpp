@@ -1,0 +1,206 @@
+#include "model/urdf_chain.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <console_bridge/console.h>
+#include <kdl/frames.hpp>
+#include <kdl/rigidbodyinertia.hpp>
+#include <kdl/segment.hpp>
+#include <urdf_parser/urdf_parser.h>
+
+#include "common/did_you_mean.h"
+#include "common/error.h"
+
+namespace hic::model {
+namespace {
+
+// urdfdom reports parse errors through console_bridge; we keep the text for our InputError
+// instead of letting it go to stderr.
+class CapturedLog : public console_bridge::OutputHandler {
+ public:
+  CapturedLog() { console_bridge::useOutputHandler(this); }
+  ~CapturedLog() override { console_bridge::restorePreviousOutputHandler(); }
+  CapturedLog(const CapturedLog&) = delete;
+  CapturedLog& operator=(const CapturedLog&) = delete;
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) text_ += (text_.empty() ? "" : "; ") + text;
+  }
+  const std::string& text() const { return text_; }
+
+ private:
+  std::string text_;
+};
+
+[[noreturn]] void refuse(const std::string& source, const std::string& message) {
+  throw InputError(message, Location{source, "", std::nullopt});
+}
+
+KDL::Frame to_kdl(const urdf::Pose& pose) {
+  double x = 0, y = 0, z = 0, w = 1;
+  pose.rotation.getQuaternion(x, y, z, w);
+  return {KDL::Rotation::Quaternion(x, y, z, w),
+          KDL::Vector(pose.position.x, pose.position.y, pose.position.z)};
+}
+
+// KDL wants the inertia about the centre of mass in the link frame; URDF gives it in the
+// <inertial><origin> frame, so rotate it (the same construction as kdl_parser).
+KDL::RigidBodyInertia to_kdl(const urdf::InertialSharedPtr& inertial) {
+  if (!inertial) return KDL::RigidBodyInertia::Zero();
+  const KDL::Frame origin = to_kdl(inertial->origin);
+  const KDL::RotationalInertia about_com(inertial->ixx, inertial->iyy, inertial->izz,
+                                         inertial->ixy, inertial->ixz, inertial->iyz);
+  const KDL::RigidBodyInertia rotated =
+      origin.M * KDL::RigidBodyInertia(0.0, KDL::Vector::Zero(), about_com);
+  return KDL::RigidBodyInertia(inertial->mass, origin.p, rotated.getRotationalInertia());
+}
+
+std::string joint_tag(const urdf::Joint& joint, const char* type) {
+  return "<joint name=\"" + joint.name + "\" type=\"" + type + "\">";
+}
+
+void check_link(const std::string& source, const urdf::Link& link) {
+  if (!link.inertial) return;
+  const auto& i = *link.inertial;
+  if (!(std::isfinite(i.mass) && i.mass >= 0.0)) {
+    refuse(source, "<link name=\"" + link.name + "\"><inertial><mass value>: must be finite and >= 0");
+  }
+}
+
+ChainJoint joint_data(const std::string& source, const urdf::Joint& joint, ChainJoint::Type type,
+                      const char* tag_type) {
+  ChainJoint out;
+  out.name = joint.name;
+  out.type = type;
+  const std::string tag = joint_tag(joint, tag_type);
+  if (joint.mimic) {
+    refuse(source, tag + "<mimic>: coupled joints are not supported (each joint is actuated)");
+  }
+  if (joint.dynamics) {
+    if (joint.dynamics->friction != 0.0) {
+      refuse(source, tag + "<dynamics friction>: Coulomb joint friction is not modelled; set it to 0 "
+                           "(viscous <dynamics damping> is)");
+    }
+    if (!(std::isfinite(joint.dynamics->damping) && joint.dynamics->damping >= 0.0)) {
+      refuse(source, tag + "<dynamics damping>: must be finite and >= 0");
+    }
+    out.damping = joint.dynamics->damping;
+  }
+  if (joint.limits) {
+    out.effort = joint.limits->effort;
+    out.velocity = joint.limits->velocity;
+    if (joint.type != urdf::Joint::CONTINUOUS) {
+      out.limited = true;
+      out.lower = joint.limits->lower;
+      out.upper = joint.limits->upper;
+      if (!(out.lower <= out.upper)) refuse(source, tag + "<limit>: lower must be <= upper");
+    }
+    if (!(out.effort >= 0.0)) refuse(source, tag + "<limit effort>: must be >= 0");
+  }
+  return out;
+}
+
+// The KDL segment that the joint above `link` and the link itself make.
+KDL::Segment segment_of(const std::string& source, const urdf::Link& link,
+                        std::vector<ChainJoint>& joints) {
+  const urdf::Joint& joint = *link.parent_joint;
+  const KDL::Frame parent_to_joint = to_kdl(joint.parent_to_joint_origin_transform);
+  const KDL::Vector axis = parent_to_joint.M *
+                           KDL::Vector(joint.axis.x, joint.axis.y, joint.axis.z);
+  check_link(source, link);
+  const KDL::RigidBodyInertia inertia = to_kdl(link.inertial);
+  switch (joint.type) {
+    case urdf::Joint::REVOLUTE:
+    case urdf::Joint::CONTINUOUS: {
+      const char* t = joint.type == urdf::Joint::REVOLUTE ? "revolute" : "continuous";
+      joints.push_back(joint_data(source, joint, ChainJoint::Type::Revolute, t));
+      return KDL::Segment(link.name,
+                          KDL::Joint(joint.name, parent_to_joint.p, axis, KDL::Joint::RotAxis),
+                          parent_to_joint, inertia);
+    }
+    case urdf::Joint::PRISMATIC:
+      joints.push_back(joint_data(source, joint, ChainJoint::Type::Prismatic, "prismatic"));
+      return KDL::Segment(link.name,
+                          KDL::Joint(joint.name, parent_to_joint.p, axis, KDL::Joint::TransAxis),
+                          parent_to_joint, inertia);
+    case urdf::Joint::FIXED:
+      return KDL::Segment(link.name, KDL::Joint(joint.name, KDL::Joint::None), parent_to_joint,
+                          inertia);
+    case urdf::Joint::FLOATING:
+      refuse(source, joint_tag(joint, "floating") +
+                         ": floating joints are not supported (revolute, continuous, prismatic, "
+                         "fixed are)");
+    case urdf::Joint::PLANAR:
+      refuse(source, joint_tag(joint, "planar") +
+                         ": planar joints are not supported (revolute, continuous, prismatic, "
+                         "fixed are)");
+    default:
+      refuse(source, "<joint name=\"" + joint.name + "\">: unknown joint type");
+  }
+}
+
+urdf::LinkConstSharedPtr named_link(const urdf::ModelInterface& robot, const std::string& name,
+                                    const char* role, const std::string& source) {
+  auto link = robot.getLink(name);
+  if (link) return link;
+  std::vector<std::string> names;
+  for (const auto& [n, l] : robot.links_) names.push_back(n);
+  std::string message = role + std::string(" link '") + name + "' is not a <link> of robot '" +
+                        robot.getName() + "'";
+  const std::string near = nearest_name(name, names);
+  if (!near.empty()) message += " (did you mean '" + near + "'?)";
+  refuse(source, message);
+}
+
+}  // namespace
+
+UrdfChain urdf_chain_from_text(const std::string& urdf_text, const std::string& base,
+                               const std::string& tip, const std::string& source) {
+  urdf::ModelInterfaceSharedPtr robot;
+  {
+    CapturedLog log;
+    robot = urdf::parseURDF(urdf_text);
+    if (!robot) {
+      refuse(source, "not a valid URDF description" +
+                         (log.text().empty() ? std::string() : ": " + log.text()));
+    }
+  }
+  named_link(*robot, base, "base", source);
+  auto link = named_link(*robot, tip, "tip", source);
+
+  UrdfChain out;
+  out.robot = robot->getName();
+  out.base = base;
+  out.tip = tip;
+  std::vector<KDL::Segment> segments;  // tip first
+  std::vector<ChainJoint> joints;      // tip first
+  while (link->name != base) {
+    if (!link->parent_joint) {
+      refuse(source, "tip link '" + tip + "' is not below base link '" + base +
+                         "' (walking up from the tip reached the root '" + link->name + "')");
+    }
+    segments.push_back(segment_of(source, *link, joints));
+    link = robot->getLink(link->parent_joint->parent_link_name);
+  }
+  if (segments.empty()) refuse(source, "base and tip are the same link '" + base + "'");
+  std::reverse(joints.begin(), joints.end());
+  for (auto s = segments.rbegin(); s != segments.rend(); ++s) out.chain.addSegment(*s);
+  out.joints = std::move(joints);
+  if (out.joints.empty()) {
+    refuse(source, "the chain from '" + base + "' to '" + tip + "' has no moving joint");
+  }
+  return out;
+}
+
+UrdfChain urdf_chain_from_file(const std::string& path, const std::string& base,
+                               const std::string& tip) {
+  std::ifstream in(path);
+  if (!in) throw InputError("cannot read the URDF file", Location{path, "", std::nullopt});
+  std::ostringstream text;
+  text << in.rdbuf();
+  return urdf_chain_from_text(text.str(), base, tip, path);
+}
+
+}  // namespace hic::model

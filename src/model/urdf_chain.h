@@ -1,0 +1,51 @@
+#pragma once
+// A serial chain read from a URDF description (urdfdom) and converted to an Orocos KDL chain,
+// from a base link to a tip link. The conversion is ours (kdl_parser would pull ROS 1 into
+// the build) and follows KDL's segment convention: a segment is the URDF joint that carries a
+// link plus that link, its joint expressed in the parent link's frame, its tip frame the
+// child link's frame and its inertia in the child link's frame about the link origin.
+//
+// Supported subset (docs/serial-chain.md): <joint type="revolute|continuous|prismatic|fixed">
+// with <origin>, <axis>, <limit lower upper effort velocity>, <dynamics damping>; <link> with
+// <inertial> (<origin>, <mass>, <inertia>). Refused, with the element named: floating and
+// planar joints, <mimic>, <dynamics friction> > 0 (Coulomb friction is not modelled), a tip
+// that is not below the base. Visual and collision geometry are ignored (not refused): the
+// contact geometry is the scenario's.
+#include <string>
+#include <vector>
+
+#include <kdl/chain.hpp>
+
+namespace hic::model {
+
+// One moving joint of the chain, in chain order (base to tip), with its URDF data.
+struct ChainJoint {
+  enum class Type { Revolute, Prismatic };
+  std::string name;
+  Type type = Type::Revolute;
+  bool limited = false;          // revolute and prismatic; continuous joints are not
+  double lower = 0.0;            // rad or m
+  double upper = 0.0;            // rad or m
+  double effort = 0.0;           // N m or N; 0: no effort limit given
+  double velocity = 0.0;         // rad/s or m/s; 0: none given
+  double damping = 0.0;          // N m s/rad or N s/m, viscous, tau = -damping qd
+};
+
+struct UrdfChain {
+  std::string robot;  // the <robot name>
+  std::string base;   // link names
+  std::string tip;
+  KDL::Chain chain;   // fixed joints kept as KDL::Joint::None segments
+  std::vector<ChainJoint> joints;  // the moving joints only, in KDL's joint order
+};
+
+// Parses `urdf_text` and extracts the chain base -> tip. `source` names the text in errors
+// (a file path). Throws hic::InputError naming the URDF element or link at fault.
+UrdfChain urdf_chain_from_text(const std::string& urdf_text, const std::string& base,
+                               const std::string& tip, const std::string& source);
+
+// The same from a file; throws hic::InputError when it cannot be read.
+UrdfChain urdf_chain_from_file(const std::string& path, const std::string& base,
+                               const std::string& tip);
+
+}  // namespace hic::model
