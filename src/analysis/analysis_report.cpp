@@ -20,7 +20,9 @@ bool AnalysisReport::ok() const {
 AnalysisReport analyze_scenario(const scenario::Scenario& s, const AnalyzeOptions& options) {
   AnalysisReport report;
   report.scenario = s.name;
-  report.plant = s.is_port() ? "port" : "revolute_prismatic";
+  report.plant = s.is_port() ? "port"
+                 : std::holds_alternative<scenario::SerialChainPlant>(s.plant) ? "serial_chain"
+                                                                               : "revolute_prismatic";
   report.sample_rate = s.controller.sample_rate;
   const auto ports = scenario_ports(s);
   if (s.is_port()) {

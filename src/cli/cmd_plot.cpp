@@ -38,6 +38,7 @@ std::optional<scenario::SurfaceSpec> surface_of(const PlotCliOptions& cli) {
   const scenario::Scenario s =
       cli.scenario.empty() ? io::load_default_scenario() : io::load_scenario(cli.scenario);
   if (const auto* arm = std::get_if<scenario::ArmPlant>(&s.plant)) return arm->surface;
+  if (const auto* chain = std::get_if<scenario::SerialChainPlant>(&s.plant)) return chain->surface;
   return std::nullopt;
 }
 

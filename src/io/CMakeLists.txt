@@ -1,4 +1,4 @@
-target_link_libraries(hic_io PUBLIC hic_scenario hic_algebra hic_expr hic_engine nlohmann_json::nlohmann_json valijson)
+target_link_libraries(hic_io PUBLIC hic_scenario hic_algebra hic_expr hic_engine hic_model nlohmann_json::nlohmann_json valijson)
 target_sources(hic_io PRIVATE
   trace_reader.cpp
   trace_writer.cpp

@@ -1,5 +1,10 @@
-// The plant of a scenario: one-DOF ports or the revolute-prismatic arm.
+// The plant of a scenario: one-DOF ports, the revolute-prismatic arm or a serial chain from URDF.
+#include <cmath>
+#include <filesystem>
+
 #include "algebra/polynomial.h"
+#include "common/error.h"
+#include "model/urdf_chain.h"
 #include "io/json_document.h"
 #include "io/json_pointer.h"
 #include "io/scenario_loader_parts.h"
@@ -134,6 +139,128 @@ ArmPlant read_arm(const JsonObject& object) {
   return plant;
 }
 
+void read_vector3(const JsonReader& reader, const JsonObject& object, const char* key,
+                  double out[3]) {
+  if (!object.has(key)) return;
+  const auto values = reader.numbers(object.require(key), object.pointer(key));
+  if (values.size() != 3) {
+    reader.fail(object.pointer(key), "expected [x, y, z], got " + std::to_string(values.size()) +
+                                         " entries");
+  }
+  for (int i = 0; i < 3; ++i) out[i] = values[static_cast<std::size_t>(i)];
+}
+
+// "task": "xyz" (three axes) or two distinct letters of x, y, z ("xy", "xz", "yz", ...).
+std::vector<int> read_task(const JsonReader& reader, const JsonObject& object) {
+  const std::string text = object.string_or("task", "xyz");
+  std::vector<int> axes;
+  for (char c : text) {
+    const int axis = c == 'x' ? 0 : c == 'y' ? 1 : c == 'z' ? 2 : -1;
+    bool repeated = false;
+    for (int a : axes) repeated = repeated || a == axis;
+    if (axis < 0 || repeated) axes.clear();
+    if (axis < 0 || repeated) break;
+    axes.push_back(axis);
+  }
+  if (axes.size() < 2) {
+    reader.fail(object.pointer("task"), "expected \"xyz\" or two of x, y, z (e.g. \"xy\"), got \"" +
+                                            text + "\"");
+  }
+  return axes;
+}
+
+TableSpec read_table(const JsonReader& reader, const nlohmann::json& value,
+                     const std::string& pointer) {
+  const JsonObject object(reader, value, pointer,
+                          {"point", "normal", "stiffness", "damping", "viscous"}, "the table");
+  TableSpec t;
+  t.pointer = pointer;
+  read_vector3(reader, object, "point", t.point);
+  read_vector3(reader, object, "normal", t.normal);
+  const double norm = std::sqrt(t.normal[0] * t.normal[0] + t.normal[1] * t.normal[1] +
+                                t.normal[2] * t.normal[2]);
+  if (!(norm > 0.0)) reader.fail(object.pointer("normal"), "the normal must not be zero");
+  for (double& c : t.normal) c /= norm;
+  t.stiffness = object.number("stiffness", NumberRule::Positive);
+  t.damping = object.number_or("damping", 0.0, NumberRule::NonNegative);
+  t.viscous = object.number_or("viscous", 0.0, NumberRule::NonNegative);
+  return t;
+}
+
+// The URDF is read here already: its joint count names the guards' q1..qn, and its errors are
+// the user's, reported at load time.
+SerialChainPlant read_serial_chain(const JsonObject& object, const Scenario& scenario) {
+  const JsonReader& reader = object.reader();
+  SerialChainPlant plant;
+  plant.pointer = object.pointer();
+  const std::string urdf = object.string("urdf");
+  std::filesystem::path path(urdf);
+  if (path.is_relative() && !scenario.file.empty()) {
+    path = std::filesystem::path(scenario.file).parent_path() / path;
+  }
+  plant.urdf = path.lexically_normal().string();
+  plant.base = object.string("base");
+  plant.tip = object.string("tip");
+  try {
+    const model::UrdfChain chain = model::urdf_chain_from_file(plant.urdf, plant.base, plant.tip);
+    for (const auto& j : chain.joints) plant.joint_names.push_back(j.name);
+  } catch (const InputError& e) {
+    reader.fail(object.pointer("urdf"), "URDF " + plant.urdf + ": " + e.message());
+  }
+  plant.task_axes = read_task(reader, object);
+  read_vector3(reader, object, "gravity", plant.gravity);
+  read_vector3(reader, object, "tool_offset", plant.tool_offset);
+  plant.controller_mass_scale =
+      object.number_or("controller_mass_scale", 1.0, NumberRule::Positive);
+  const auto n = static_cast<std::size_t>(plant.joints());
+  plant.posture.assign(n, 0.0);
+  if (object.has("posture")) {
+    const JsonObject p(reader, object.require("posture"), object.pointer("posture"),
+                       {"q", "stiffness", "damping"}, "the posture");
+    if (p.has("q")) {
+      plant.posture = reader.numbers(p.require("q"), p.pointer("q"));
+      if (plant.posture.size() != n) {
+        reader.fail(p.pointer("q"), "expected one entry per joint (" + std::to_string(n) +
+                                        "), got " + std::to_string(plant.posture.size()));
+      }
+    }
+    plant.posture_stiffness = p.number_or("stiffness", 0.0, NumberRule::NonNegative);
+    plant.posture_damping = p.number_or("damping", 0.0, NumberRule::NonNegative);
+  }
+  if (object.has("singularity")) {
+    const JsonObject g(reader, object.require("singularity"), object.pointer("singularity"),
+                       {"manipulability", "max_damping"}, "the singularity guard");
+    plant.manipulability_threshold = g.number_or("manipulability", 1e-3, NumberRule::NonNegative);
+    plant.max_damping = g.number_or("max_damping", 0.05, NumberRule::NonNegative);
+  }
+  plant.tool = read_tool(reader, object.require("tool"), object.pointer("tool"));
+  if (object.has("surface")) {
+    if (plant.task_axes.size() != 2) {
+      reader.fail(object.pointer("surface"),
+                  "the surface with a hole is planar: it needs a two-axis task (e.g. \"xy\")");
+    }
+    plant.surface = read_surface(reader, object.require("surface"), object.pointer("surface"));
+  }
+  if (object.has("table")) {
+    if (plant.task_axes.size() != 3) {
+      reader.fail(object.pointer("table"), "the table is a 3-D half-space: it needs \"task\": \"xyz\"");
+    }
+    plant.table = read_table(reader, object.require("table"), object.pointer("table"));
+  }
+  if (object.has("torque_limit")) {
+    const auto values =
+        reader.numbers(object.require("torque_limit"), object.pointer("torque_limit"),
+                       NumberRule::Positive);
+    if (values.size() != n) {
+      reader.fail(object.pointer("torque_limit"), "expected one entry per joint (" +
+                                                      std::to_string(n) + "), got " +
+                                                      std::to_string(values.size()));
+    }
+    plant.torque_limit = values;
+  }
+  return plant;
+}
+
 }  // namespace
 
 void read_plant(const JsonReader& reader, const nlohmann::json& value, const std::string& pointer,
@@ -141,7 +268,7 @@ void read_plant(const JsonReader& reader, const nlohmann::json& value, const std
   if (!value.is_object()) {
     reader.fail(pointer, "expected the plant (an object with 'type'), got " + json_kind(value));
   }
-  const std::vector<std::string> types = {"port", "revolute_prismatic"};
+  const std::vector<std::string> types = {"port", "revolute_prismatic", "serial_chain"};
   if (!value.contains("type")) reader.fail(pointer, "missing required key 'type' in the plant");
   const std::size_t type =
       reader.choice(value.at("type"), json_pointer_append(pointer, "type"), types, "plant type");
@@ -152,12 +279,21 @@ void read_plant(const JsonReader& reader, const nlohmann::json& value, const std
     PortPlant port = read_port(object, scenario);
     axes = port.environment.size();
     scenario.plant = std::move(port);
-  } else {
+  } else if (type == 1) {
     const JsonObject object(
         reader, value, pointer,
         {"type", "arm", "controller_model", "tool", "surface", "torque_limit", "joint_limits"},
         "a revolute_prismatic plant");
     scenario.plant = read_arm(object);
+  } else {
+    const JsonObject object(reader, value, pointer,
+                            {"type", "urdf", "base", "tip", "task", "gravity", "tool_offset",
+                             "controller_mass_scale", "posture", "singularity", "tool", "surface",
+                             "table", "torque_limit"},
+                            "a serial_chain plant");
+    SerialChainPlant chain = read_serial_chain(object, scenario);
+    axes = chain.task_axes.size();
+    scenario.plant = std::move(chain);
   }
   scenario.initial_x.assign(axes, 0.0);
   scenario.initial_v.assign(axes, 0.0);

@@ -6,5 +6,6 @@ target_sources(hic_plants PRIVATE
   joint_stops.cpp
   plant_factory.cpp
   port_plant.cpp
+  serial_chain_plant.cpp
   signal_breakpoints.cpp
 )

@@ -186,7 +186,41 @@ struct ArmPlant {
   std::optional<Limits2> joint_limits;              // q1 rad, q2 m
 };
 
-using Plant = std::variant<PortPlant, ArmPlant>;
+// A serial chain read from a URDF file (docs/serial-chain.md), carrying the same passive tool
+// as the arm, in a task space of 2 or 3 of the tool point's base-frame coordinates.
+// The half-space x . normal <= point . normal is free; material lies on the far side.
+struct TableSpec {
+  double point[3] = {0.0, 0.0, 0.0};   // m, a point of the plane
+  double normal[3] = {0.0, 0.0, 1.0};  // unit, pointing out of the material
+  double stiffness = 0.0;              // N/m
+  double damping = 0.0;                // N s/m
+  double viscous = 0.0;                // N s/m, along the face
+  std::string pointer;
+};
+
+struct SerialChainPlant {
+  std::string urdf;                      // the file, resolved against the scenario's folder
+  std::string base;                      // link names
+  std::string tip;
+  std::vector<std::string> joint_names;  // the chain's moving joints (read at load time)
+  std::vector<int> task_axes;            // 0 x, 1 y, 2 z of the tool point, in task order
+  double gravity[3] = {0.0, 0.0, -9.81};  // m/s^2 in the base frame
+  double tool_offset[3] = {0.0, 0.0, 0.0};  // m, tool point in the tip link's frame
+  double controller_mass_scale = 1.0;   // the inner loop's model: link inertias times this
+  std::vector<double> posture;          // rad|m: IK start and null-space posture q0 (default 0)
+  double posture_stiffness = 0.0;       // N m/rad, null-space posture term
+  double posture_damping = 0.0;         // N m s/rad
+  double manipulability_threshold = 1e-3;  // below it the pseudo-inverse is damped
+  double max_damping = 0.05;               // lambda_max
+  ToolSpec tool;
+  std::optional<SurfaceSpec> surface;  // two-axis tasks: the surface with a hole (task plane)
+  std::optional<TableSpec> table;      // three-axis tasks: a half-space
+  std::optional<std::vector<double>> torque_limit;  // per joint; default: the URDF's efforts
+  std::string pointer;
+  int joints() const { return static_cast<int>(joint_names.size()); }
+};
+
+using Plant = std::variant<PortPlant, ArmPlant, SerialChainPlant>;
 
 // --- controller and solver -----------------------------------------------------------------
 

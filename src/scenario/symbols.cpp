@@ -9,10 +9,11 @@ std::vector<std::string> measured_symbols(const Scenario& scenario) {
       names.push_back(base + std::to_string(i));
     }
   }
-  if (!scenario.is_port()) {
-    names.push_back("q1");
-    names.push_back("q2");
-  }
+  // the plant's joints: q1, q2 for the arm, q1..qn for a serial chain
+  int joints = 0;
+  if (std::holds_alternative<ArmPlant>(scenario.plant)) joints = 2;
+  if (const auto* chain = std::get_if<SerialChainPlant>(&scenario.plant)) joints = chain->joints();
+  for (int j = 1; j <= joints; ++j) names.push_back("q" + std::to_string(j));
   return names;
 }
 

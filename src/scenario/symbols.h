@@ -15,7 +15,8 @@ enum class ExpressionContext {
 };
 
 // Measured signals of axis i (1-based): x{i} m, v{i} m/s, F{i} N, and the commands in force
-// xm{i} m, vm{i} m/s, Fm{i} N; for the arm also q1 rad, q2 m.
+// xm{i} m, vm{i} m/s, Fm{i} N; for the arm also q1 rad, q2 m;
+// for a serial chain q1..qn (rad or m by joint type).
 std::vector<std::string> measured_symbols(const Scenario& scenario);
 
 // Every name usable in `context` inside `stage`; for Measure, only the latches of the stage

@@ -26,3 +26,11 @@ add_test(NAME golden_catches_peg_wall_change
                  --param Kw=102000 --expect-different)
 set_tests_properties(golden_catches_fig5_damping_change golden_catches_peg_wall_change
                      PROPERTIES LABELS golden TIMEOUT 300)
+
+# The RP arm read from models/rp_arm.urdf through the serial_chain plant gives the hand-derived
+# arm's peg-in-the-hole trace within the golden tolerances (docs/serial-chain.md).
+add_test(NAME golden_peg_in_hole_urdf_same_as_hand_derived
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/same_as.sh $<TARGET_FILE:hic-sim>
+                 ${PROJECT_SOURCE_DIR} ${golden_out}/same_as peg_in_hole_urdf peg_in_hole)
+set_tests_properties(golden_peg_in_hole_urdf_same_as_hand_derived PROPERTIES LABELS golden
+                     TIMEOUT 300)

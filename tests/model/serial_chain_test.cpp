@@ -14,6 +14,7 @@
 #include <random>
 #include <string>
 
+#include "model/operational_space.h"
 #include "model/revolute_prismatic_arm.h"
 
 namespace hic::model {
@@ -293,6 +294,90 @@ TEST(SerialChainLimits, SubChainBetweenInnerLinks) {
   ASSERT_EQ(sub.joints.size(), 2u);
   EXPECT_EQ(sub.joints[0].name, "j2");
   EXPECT_EQ(sub.joints[1].name, "j3");
+}
+
+
+// ---------------------------------------------------------------------------------------------
+// The inner loop of eq. (3) in operational-space form (model/operational_space.h).
+
+struct TaskCase {
+  ModelCase model;
+  std::vector<int> axes;
+  Eigen::VectorXd q0;
+};
+
+TEST(OperationalSpace, ExactModelGivesXddEqualsAWithPostureTerm) {
+  // PUMA (n = 6, xyz: redundant, the posture term acts) and the planar arm (n = 3, xy).
+  Eigen::VectorXd puma_q(6), planar_q(3);
+  puma_q << 0.0, -0.8, -3.0, 0.0, 0.6, 0.0;
+  planar_q << 0.4, 0.8, -0.6;
+  for (const TaskCase& c : {TaskCase{kPuma, {0, 1, 2}, puma_q}, TaskCase{kPlanar, {0, 1}, planar_q}}) {
+    auto chain = load(c.model);
+    const TaskSpace task{c.axes};
+    const int n = chain->joints(), m = task.size();
+    Sampler s;
+    const PostureSpec posture{c.q0, 3.0, 0.5};
+    for (int k = 0; k < 20; ++k) {
+      const VectorXd q = c.q0 + s.vec(n, 0.3), qd = s.vec(n, 1.0);
+      const VectorXd a = s.vec(m, 2.0), F = VectorXd::Zero(m);
+      VectorXd tau, qdd;
+      const InnerLoopResult r = inner_loop_torque(*chain, task, q, qd, a, F, posture, {}, tau);
+      ASSERT_EQ(r.damping, 0.0);
+      chain->joint_acceleration(q, qd, tau, qdd);
+      MatrixXd J;
+      task_jacobian(*chain, task, q, J);
+      const Vector3d jd = chain->tool_jacobian_dot_qd(q, qd);
+      VectorXd xdd = J * qdd;
+      for (int i = 0; i < m; ++i) xdd(i) += jd(c.axes[static_cast<std::size_t>(i)]);
+      EXPECT_LT((xdd - a).norm(), 1e-9) << c.model.file;
+    }
+  }
+}
+
+TEST(OperationalSpace, MeasuredForceIsCancelledThroughJTranspose) {
+  // With the environment's -J^T F on the chain and +J^T F in the inner loop, xdd = a again.
+  auto chain = load(kPlanar);
+  const TaskSpace task{{0, 1}};
+  const VectorXd q = Eigen::Vector3d(0.4, 0.8, -0.6), qd = Eigen::Vector3d(0.2, -0.3, 0.5);
+  const VectorXd a = Eigen::Vector2d(0.7, -1.1), F = Eigen::Vector2d(12.0, -4.0);
+  VectorXd tau, qdd;
+  inner_loop_torque(*chain, task, q, qd, a, F, {q, 0.0, 0.0}, {}, tau);
+  MatrixXd J;
+  task_jacobian(*chain, task, q, J);
+  chain->joint_acceleration(q, qd, tau - J.transpose() * F, qdd);
+  const VectorXd xdd = J * qdd + chain->tool_jacobian_dot_qd(q, qd).head<2>();
+  EXPECT_LT((xdd - a).norm(), 1e-9);
+}
+
+TEST(OperationalSpace, DampedNearSingularityAndFinite) {
+  // The planar arm stretched (q = 0): J's x row vanishes, w = 0 < w0, damping = lambda_max.
+  auto chain = load(kPlanar);
+  const TaskSpace task{{0, 1}};
+  const VectorXd q = VectorXd::Zero(3), qd = VectorXd::Zero(3);
+  VectorXd tau;
+  const SingularityGuard guard{1e-3, 0.05};
+  const InnerLoopResult r = inner_loop_torque(*chain, task, q, qd, Eigen::Vector2d(1.0, 1.0),
+                                              Eigen::Vector2d::Zero(), {q, 0.0, 0.0}, guard, tau);
+  EXPECT_LT(r.manipulability, 1e-12);
+  EXPECT_NEAR(r.damping, 0.05, 1e-9);
+  EXPECT_TRUE(tau.allFinite());
+  // away from it no damping: w0 = 0 disables the guard
+  const InnerLoopResult far =
+      inner_loop_torque(*chain, task, Eigen::Vector3d(0.3, 0.9, 0.9), qd, Eigen::Vector2d(1, 1),
+                        Eigen::Vector2d::Zero(), {q, 0.0, 0.0}, guard, tau);
+  EXPECT_EQ(far.damping, 0.0);
+}
+
+TEST(OperationalSpace, InverseKinematicsReachesTheTarget) {
+  auto chain = load(kPuma);
+  const TaskSpace task{{0, 1, 2}};
+  Eigen::VectorXd start(6);
+  start << 0.0, -0.8, -3.0, 0.0, 0.6, 0.0;
+  const Eigen::Vector3d target(0.5, 0.1, -0.1);
+  const VectorXd q = inverse_kinematics(*chain, task, target, start);
+  EXPECT_LT((chain->tool_position(q) - target).norm(), 1e-12);
+  EXPECT_THROW(inverse_kinematics(*chain, task, Eigen::Vector3d(3.0, 0.0, 0.0), start),
+               std::domain_error);
 }
 
 }  // namespace

@@ -1,0 +1,102 @@
+#include "model/operational_space.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
+namespace hic::model {
+
+Eigen::VectorXd task_position(const SerialChain& chain, const TaskSpace& task,
+                              const Eigen::VectorXd& q) {
+  const Eigen::Vector3d p = chain.tool_position(q);
+  Eigen::VectorXd x(task.size());
+  for (int i = 0; i < task.size(); ++i) x(i) = p(task.axes[static_cast<std::size_t>(i)]);
+  return x;
+}
+
+void task_jacobian(const SerialChain& chain, const TaskSpace& task, const Eigen::VectorXd& q,
+                   Eigen::MatrixXd& J) {
+  Eigen::MatrixXd full;
+  chain.tool_jacobian(q, full);
+  J.resize(task.size(), chain.joints());
+  for (int i = 0; i < task.size(); ++i) J.row(i) = full.row(task.axes[static_cast<std::size_t>(i)]);
+}
+
+Eigen::MatrixXd task_inertia(const SerialChain& chain, const TaskSpace& task,
+                             const Eigen::VectorXd& q) {
+  Eigen::MatrixXd D, J;
+  chain.mass_matrix(q, D);
+  task_jacobian(chain, task, q, J);
+  const Eigen::MatrixXd JDJ = J * D.ldlt().solve(J.transpose());
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(JDJ);
+  if (!lu.isInvertible()) throw std::domain_error("J D^-1 J^T is singular");
+  return lu.inverse();
+}
+
+InnerLoopResult inner_loop_torque(const SerialChain& chain, const TaskSpace& task,
+                                  const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                  const Eigen::VectorXd& a, const Eigen::VectorXd& F,
+                                  const PostureSpec& posture, const SingularityGuard& guard,
+                                  Eigen::VectorXd& tau) {
+  const int n = chain.joints(), m = task.size();
+  Eigen::MatrixXd D, J;
+  Eigen::VectorXd c, g, b;
+  chain.mass_matrix(q, D);
+  chain.coriolis(q, qd, c);
+  chain.gravity_torque(q, g);
+  chain.damping_torque(qd, b);
+  task_jacobian(chain, task, q, J);
+  const Eigen::Vector3d jd3 = chain.tool_jacobian_dot_qd(q, qd);
+  Eigen::VectorXd Jdqd(m);
+  for (int i = 0; i < m; ++i) Jdqd(i) = jd3(task.axes[static_cast<std::size_t>(i)]);
+
+  InnerLoopResult out;
+  out.manipulability = std::sqrt(std::max(0.0, (J * J.transpose()).determinant()));
+  if (out.manipulability < guard.manipulability) {
+    const double r = out.manipulability / guard.manipulability;
+    out.damping = guard.max_damping * std::sqrt(1.0 - r * r);
+  }
+  const Eigen::LDLT<Eigen::MatrixXd> Dl(D);
+  const Eigen::MatrixXd DinvJt = Dl.solve(J.transpose());  // D^-1 J^T, n x m
+  Eigen::MatrixXd JDJ = J * DinvJt;
+  JDJ.diagonal().array() += out.damping * out.damping;
+  const Eigen::MatrixXd Lambda = JDJ.ldlt().solve(Eigen::MatrixXd::Identity(m, m));
+  const Eigen::VectorXd mu = Lambda * (DinvJt.transpose() * (c + g + b) - Jdqd);
+  tau = J.transpose() * (Lambda * a + mu + F);  // eq. (3) in operational-space form
+  if (n > m && (posture.stiffness != 0.0 || posture.damping != 0.0)) {
+    const Eigen::VectorXd tau0 = posture.stiffness * (posture.q0 - q) - posture.damping * qd;
+    // N^T tau0 = tau0 - J^T Jbar^T tau0, Jbar^T = Lambda J D^-1
+    tau += tau0 - J.transpose() * (Lambda * (DinvJt.transpose() * tau0));
+  }
+  return out;
+}
+
+Eigen::VectorXd inverse_kinematics(const SerialChain& chain, const TaskSpace& task,
+                                   const Eigen::VectorXd& x, const Eigen::VectorXd& start) {
+  Eigen::VectorXd q = start;
+  Eigen::MatrixXd J;
+  for (int it = 0; it < 200; ++it) {
+    const Eigen::VectorXd e = x - task_position(chain, task, q);
+    if (e.norm() < 1e-12) return q;
+    task_jacobian(chain, task, q, J);
+    // damped least squares: dq = J^T (J J^T + l^2 I)^-1 e, l^2 small against J J^T
+    Eigen::MatrixXd JJt = J * J.transpose();
+    JJt.diagonal().array() += 1e-10;
+    Eigen::VectorXd dq = J.transpose() * JJt.ldlt().solve(e);
+    const double step = dq.norm();
+    if (step > 0.5) dq *= 0.5 / step;  // keep far starts on the near branch
+    q += dq;
+  }
+  throw std::domain_error("inverse kinematics did not converge to 1e-12 m");
+}
+
+Eigen::VectorXd joint_velocity(const SerialChain& chain, const TaskSpace& task,
+                               const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+  Eigen::MatrixXd J;
+  task_jacobian(chain, task, q, J);
+  return J.transpose() * (J * J.transpose()).ldlt().solve(v);
+}
+
+}  // namespace hic::model

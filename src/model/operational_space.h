@@ -1,0 +1,73 @@
+#pragma once
+// The task space of a serial chain (model/serial_chain.h) and the inner loop of eq. (3) in
+// Khatib's operational-space form, for any number of joints n and task axes m <= 3:
+//
+//   x = S p(q)            S selects m of the tool point's base-frame coordinates (x, y, z)
+//   J = S dp/dq  (m x n), xdd = J qdd + Jd qd
+//   Lambda = (J D^-1 J^T + lambda^2 I)^-1                          task inertia (eq. 1's D(x))
+//   mu     = Lambda (J D^-1 (C qd + g + B qd) - Jd qd)             task bias    (eq. 1's h)
+//   tau    = J^T (Lambda a + mu + F) + N^T (K0 (q0 - q) - B0 qd)    inner loop (eq. 3)
+//   N^T    = I - J^T Jbar^T,  Jbar = D^-1 J^T Lambda               dynamically consistent
+//
+// With lambda = 0 and the exact model the closed loop gives xdd = a, whatever the posture
+// term (J D^-1 N^T = 0). lambda > 0 only when the manipulability w = sqrt(det(J J^T)) falls
+// below a threshold w0: lambda^2 = lambda_max^2 (1 - (w / w0)^2), the damped least-squares
+// rule, so Lambda stays bounded through a singularity (then xdd != a along the lost axis).
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "model/serial_chain.h"
+
+namespace hic::model {
+
+struct TaskSpace {
+  std::vector<int> axes;  // 0 = x, 1 = y, 2 = z of the tool point, in the task's order
+  int size() const { return static_cast<int>(axes.size()); }
+};
+
+struct PostureSpec {
+  Eigen::VectorXd q0;  // rad|m per joint, the posture the null space is pulled to
+  double stiffness = 0.0;  // K0, N m/rad (the same for every joint)
+  double damping = 0.0;    // B0, N m s/rad
+};
+
+struct SingularityGuard {
+  double manipulability = 1e-3;  // w0, m^m: below it the pseudo-inverse is damped
+  double max_damping = 0.05;     // lambda_max, in J's units (m/rad)
+};
+
+struct InnerLoopResult {
+  double manipulability = 0.0;  // w
+  double damping = 0.0;         // lambda used (0 when w >= w0)
+};
+
+// x = S p(q), v = J qd
+Eigen::VectorXd task_position(const SerialChain& chain, const TaskSpace& task,
+                              const Eigen::VectorXd& q);
+void task_jacobian(const SerialChain& chain, const TaskSpace& task, const Eigen::VectorXd& q,
+                   Eigen::MatrixXd& J);
+
+// The operational-space inertia Lambda at q (undamped; throws std::domain_error when
+// J D^-1 J^T is singular).
+Eigen::MatrixXd task_inertia(const SerialChain& chain, const TaskSpace& task,
+                             const Eigen::VectorXd& q);
+
+// tau of the inner loop above, with `chain` the controller's model. F: the measured force
+// on the environment (task axes), a: the commanded task acceleration.
+InnerLoopResult inner_loop_torque(const SerialChain& chain, const TaskSpace& task,
+                                  const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                  const Eigen::VectorXd& a, const Eigen::VectorXd& F,
+                                  const PostureSpec& posture, const SingularityGuard& guard,
+                                  Eigen::VectorXd& tau);
+
+// Joint positions that put the task coordinates at x, by damped Newton steps from `start`
+// (the branch nearest to it). Throws std::domain_error when it does not converge to 1e-12 m.
+Eigen::VectorXd inverse_kinematics(const SerialChain& chain, const TaskSpace& task,
+                                   const Eigen::VectorXd& x, const Eigen::VectorXd& start);
+
+// The minimum-norm joint velocity with J qd = v (J^T (J J^T)^-1 v).
+Eigen::VectorXd joint_velocity(const SerialChain& chain, const TaskSpace& task,
+                               const Eigen::VectorXd& q, const Eigen::VectorXd& v);
+
+}  // namespace hic::model

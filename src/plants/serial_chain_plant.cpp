@@ -1,0 +1,313 @@
+#include "plants/serial_chain_plant.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <kdl/rigidbodyinertia.hpp>
+#include <kdl/segment.hpp>
+
+#include "common/error.h"
+
+namespace hic::sim {
+
+struct SerialChainPlant::Work {
+  mutable Eigen::VectorXd q, qd, qdd, tau, x, v;
+  mutable Eigen::MatrixXd J;
+};
+
+namespace {
+
+model::SurfaceParameters to_model(const scenario::SurfaceSpec& s) {
+  return {s.surface_x1, s.hole_x2_low, s.hole_x2_high, s.depth,           s.stiffness,
+          s.damping,    s.mu,          s.viscous,      s.stick_stiffness, s.stick_damping};
+}
+
+// The controller's model: the same chain with every link's inertia (mass, first and second
+// moments) scaled, i.e. a uniformly wrong payload/mass estimate.
+model::UrdfChain scaled(model::UrdfChain c, double scale) {
+  if (scale == 1.0) return c;
+  KDL::Chain out;
+  for (unsigned i = 0; i < c.chain.getNrOfSegments(); ++i) {
+    const KDL::Segment& s = c.chain.getSegment(i);
+    out.addSegment(KDL::Segment(s.getName(), s.getJoint(), s.getFrameToTip(),
+                                scale * s.getInertia()));
+  }
+  c.chain = out;
+  return c;
+}
+
+Eigen::Vector3d vec3(const double v[3]) { return {v[0], v[1], v[2]}; }
+
+}  // namespace
+
+SerialChainPlant::SerialChainPlant(const scenario::Scenario& s) : work_(std::make_unique<Work>()) {
+  const auto& spec = std::get<scenario::SerialChainPlant>(s.plant);
+  const model::UrdfChain description =
+      model::urdf_chain_from_file(spec.urdf, spec.base, spec.tip);
+  joints_ = description.joints;
+  chain_ = std::make_unique<model::SerialChain>(description, vec3(spec.gravity),
+                                                vec3(spec.tool_offset));
+  controller_ = std::make_unique<model::SerialChain>(
+      scaled(description, spec.controller_mass_scale), vec3(spec.gravity), vec3(spec.tool_offset));
+  n_ = chain_->joints();
+  task_.axes = spec.task_axes;
+  m_ = task_.size();
+  posture_.q0 = Eigen::Map<const Eigen::VectorXd>(spec.posture.data(), n_);
+  posture_.stiffness = spec.posture_stiffness;
+  posture_.damping = spec.posture_damping;
+  guard_.manipulability = spec.manipulability_threshold;
+  guard_.max_damping = spec.max_damping;
+  tool_ = spec.tool;
+  gravity_task_.resize(m_);
+  for (int i = 0; i < m_; ++i) gravity_task_(i) = spec.gravity[task_.axes[static_cast<std::size_t>(i)]];
+  if (spec.surface) surface_ = to_model(*spec.surface);
+  table_ = spec.table;
+  torque_limit_.assign(static_cast<std::size_t>(n_), 0.0);
+  for (int j = 0; j < n_; ++j) torque_limit_[static_cast<std::size_t>(j)] = joints_[static_cast<std::size_t>(j)].effort;
+  if (spec.torque_limit) torque_limit_ = *spec.torque_limit;
+  x0_ = Eigen::Map<const Eigen::VectorXd>(s.initial_x.data(), m_);
+  v0_ = Eigen::VectorXd::Zero(m_);
+  for (int i = 0; i < m_ && i < static_cast<int>(s.initial_v.size()); ++i) v0_(i) = s.initial_v[static_cast<std::size_t>(i)];
+  u_ = Eigen::VectorXd::Zero(n_);
+  work_->q.resize(n_);
+  work_->qd.resize(n_);
+  work_->qdd.resize(n_);
+  work_->tau.resize(n_);
+  std::vector<double> y(static_cast<std::size_t>(state_size()));
+  initial_state(y.data());  // throws InputError when x0 is out of reach
+  const double* p = y.data() + 2 * n_;
+  if (surface_) {
+    mode_ = model::initial_mode(*surface_, {p[0], p[1]}, {p[2], p[3]}, tip_load(y.data()));
+  }
+  if (table_) on_table_ = table_force(y.data()) > 0.0;
+}
+
+SerialChainPlant::~SerialChainPlant() = default;
+
+void SerialChainPlant::initial_state(double* y) const {
+  Eigen::VectorXd q;
+  try {
+    q = model::inverse_kinematics(*chain_, task_, x0_, posture_.q0);
+  } catch (const std::domain_error&) {
+    throw InputError("the initial tool position is out of the chain's reach from the posture "
+                     "q (inverse kinematics did not converge)");
+  }
+  const Eigen::VectorXd qd = model::joint_velocity(*chain_, task_, q, v0_);
+  // The tool hangs at rest on its spring: K_t (x - p) = -m_t S gravity.
+  const Eigen::VectorXd p = x0_ + tool_.mass * gravity_task_ / tool_.stiffness;
+  std::copy(q.data(), q.data() + n_, y);
+  std::copy(qd.data(), qd.data() + n_, y + n_);
+  std::copy(p.data(), p.data() + m_, y + 2 * n_);
+  std::copy(v0_.data(), v0_.data() + m_, y + 2 * n_ + m_);
+}
+
+void SerialChainPlant::task_state(const double* y, Eigen::VectorXd& x, Eigen::VectorXd& v) const {
+  Work& w = *work_;
+  w.q = Eigen::Map<const Eigen::VectorXd>(y, n_);
+  w.qd = Eigen::Map<const Eigen::VectorXd>(y + n_, n_);
+  x = model::task_position(*chain_, task_, w.q);
+  model::task_jacobian(*chain_, task_, w.q, w.J);
+  v.noalias() = w.J * w.qd;
+}
+
+Eigen::VectorXd SerialChainPlant::spring_force(const double* y) const {
+  Eigen::VectorXd x, v;
+  task_state(y, x, v);
+  const Eigen::Map<const Eigen::VectorXd> p(y + 2 * n_, m_), pd(y + 2 * n_ + m_, m_);
+  return tool_.stiffness * (x - p) + tool_.damping * (v - pd);
+}
+
+model::TipLoad SerialChainPlant::tip_load(const double* y) const {
+  model::TipLoad load;
+  const Eigen::VectorXd F = spring_force(y);
+  load.force = Eigen::Vector2d(F(0), F(1)) + tool_.mass * Eigen::Vector2d(gravity_task_(0), gravity_task_(1));
+  load.inverse_inertia = Eigen::Matrix2d::Identity() / tool_.mass;
+  return load;
+}
+
+// Normal push of the table on the tool: k depth - c (rate of depth), depth = (point - p) . n.
+double SerialChainPlant::table_force(const double* y) const {
+  const Eigen::Map<const Eigen::Vector3d> p(y + 2 * n_), pd(y + 2 * n_ + 3);
+  const Eigen::Vector3d nrm = vec3(table_->normal);
+  const double depth = (vec3(table_->point) - p).dot(nrm);
+  return table_->stiffness * depth + table_->damping * pd.dot(nrm) * -1.0;
+}
+
+Eigen::VectorXd SerialChainPlant::table_contact(const double* y) const {
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(3);
+  if (!on_table_) return f;
+  const Eigen::Map<const Eigen::Vector3d> pd(y + 2 * n_ + 3);
+  const Eigen::Vector3d nrm = vec3(table_->normal);
+  const Eigen::Vector3d tangential = pd - pd.dot(nrm) * nrm;
+  f = std::max(0.0, table_force(y)) * nrm - table_->viscous * tangential;
+  return f;
+}
+
+bool SerialChainPlant::derivative(double, const double* y, double* ydot) const {
+  Work& w = *work_;
+  const Eigen::VectorXd F = spring_force(y);  // fills w.q, w.qd, w.J
+  w.tau = u_;
+  w.tau.noalias() -= w.J.transpose() * F;  // D qdd + C qd + g + B qd = u - J^T F
+  chain_->joint_acceleration(w.q, w.qd, w.tau, w.qdd);
+  if (!w.qdd.allFinite()) return false;
+  Eigen::VectorXd contact = Eigen::VectorXd::Zero(m_);
+  const Eigen::Map<const Eigen::VectorXd> p(y + 2 * n_, m_), pd(y + 2 * n_ + m_, m_);
+  if (surface_) {
+    const Eigen::Vector2d c =
+        model::contact_force(*surface_, mode_, {p(0), p(1)}, {pd(0), pd(1)});
+    contact(0) = c(0);
+    contact(1) = c(1);
+  }
+  if (table_) contact = table_contact(y);
+  std::copy(w.qd.data(), w.qd.data() + n_, ydot);
+  std::copy(w.qdd.data(), w.qdd.data() + n_, ydot + n_);
+  std::copy(pd.data(), pd.data() + m_, ydot + 2 * n_);
+  // m_t pdd = F + F_contact + m_t S gravity
+  const Eigen::VectorXd pdd = (F + contact) / tool_.mass + gravity_task_;
+  std::copy(pdd.data(), pdd.data() + m_, ydot + 2 * n_ + m_);
+  return true;
+}
+
+// Root functions: the surface's of its current mode, or the table's one. All fall through 0
+// at the event: free, the gap to the table plane; in contact, the table's normal push.
+int SerialChainPlant::root_count() const {
+  return surface_roots() + (table_ ? 1 : 0);
+}
+
+void SerialChainPlant::roots(double, const double* y, double* g) const {
+  const double* p = y + 2 * n_;
+  if (surface_) {
+    model::root_functions(*surface_, mode_, {p[0], p[1]}, {p[2], p[3]}, g);
+  }
+  if (table_) {
+    const Eigen::Map<const Eigen::Vector3d> pv(p);
+    const double gap = (pv - vec3(table_->point)).dot(vec3(table_->normal));
+    g[surface_roots()] = on_table_ ? table_force(y) : gap;
+  }
+}
+
+bool SerialChainPlant::on_roots(double, double* y, const int* directions) {
+  bool changed = false;
+  if (table_ && directions[surface_roots()] != 0) {
+    on_table_ = !on_table_;
+    changed = true;
+  }
+  if (!surface_) return changed;
+  const double* p = y + 2 * n_;
+  const model::ContactMode next = model::next_mode(*surface_, mode_, {p[0], p[1]}, {p[2], p[3]},
+                                                   directions, tip_load(y));
+  changed = changed || !(next == mode_);
+  mode_ = next;
+  return changed;
+}
+
+void SerialChainPlant::measure(double, const double* y, Sensors& out) const {
+  Eigen::VectorXd x, v;
+  task_state(y, x, v);
+  const Eigen::VectorXd F = spring_force(y);
+  for (int i = 0; i < m_; ++i) {
+    out.x[static_cast<std::size_t>(i)] = x(i);
+    out.v[static_cast<std::size_t>(i)] = v(i);
+    out.F[static_cast<std::size_t>(i)] = F(i);
+  }
+}
+
+void SerialChainPlant::actuate(double, const double* y, const double* a, const Sensors& measured) {
+  const Eigen::Map<const Eigen::VectorXd> q(y, n_), qd(y + n_, n_);
+  const Eigen::Map<const Eigen::VectorXd> av(a, m_), F(measured.F.data(), m_);
+  Eigen::VectorXd u;
+  // u = J^T (Lambda a + mu + F) + N^T tau_posture with the controller's model      (eq. 3)
+  const model::InnerLoopResult r =
+      model::inner_loop_torque(*controller_, task_, q, qd, av, F, posture_, guard_, u);
+  if (!u.allFinite()) throw PlantFailure("the inner loop (eq. 3) gave a non-finite torque");
+  if (r.damping > 0.0) {
+    ++damped_samples_;
+    largest_damping_ = std::max(largest_damping_, r.damping);
+  }
+  smallest_manipulability_ = std::min(smallest_manipulability_, r.manipulability);
+  for (int j = 0; j < n_; ++j) {
+    const auto& joint = joints_[static_cast<std::size_t>(j)];
+    if (joint.limited && (q(j) < joint.lower || q(j) > joint.upper)) {
+      ++out_of_range_samples_;
+      break;
+    }
+  }
+  hold(u);
+}
+
+// The actuation held until the next sample, clipped to the per-joint torque limits.
+void SerialChainPlant::hold(const Eigen::VectorXd& u) {
+  u_ = u;
+  saturated_now_ = false;
+  for (int j = 0; j < n_; ++j) {
+    const double limit = torque_limit_[static_cast<std::size_t>(j)];
+    if (limit > 0.0 && std::abs(u_(j)) > limit) {
+      u_(j) = std::copysign(limit, u_(j));
+      saturated_now_ = true;
+    }
+  }
+  if (saturated_now_) ++saturated_samples_;
+}
+
+std::vector<std::string> SerialChainPlant::extra_columns() const {
+  std::vector<std::string> names;
+  for (int j = 1; j <= n_; ++j) names.push_back("q" + std::to_string(j));
+  for (int j = 1; j <= n_; ++j) names.push_back("u" + std::to_string(j));
+  for (int i = 1; i <= m_; ++i) names.push_back("p" + std::to_string(i));
+  names.emplace_back("contact");
+  names.emplace_back("limits");
+  return names;
+}
+
+void SerialChainPlant::extra_values(double, const double* y, double* out) const {
+  std::copy(y, y + n_, out);
+  std::copy(u_.data(), u_.data() + n_, out + n_);
+  std::copy(y + 2 * n_, y + 2 * n_ + m_, out + 2 * n_);
+  double contact = 0.0;
+  if (surface_) contact = static_cast<double>(mode_.face);
+  if (table_) contact = on_table_ ? 1.0 : 0.0;
+  out[2 * n_ + m_] = contact;
+  out[2 * n_ + m_ + 1] = saturated_now_ ? 16.0 : 0.0;  // as the arm: 16 = torque limit clipped u
+}
+
+void SerialChainPlant::extra_symbols(const double* y, double* q) const {
+  std::copy(y, y + n_, q);
+}
+
+std::string SerialChainPlant::mode_name() const {
+  if (surface_) {
+    return std::string(model::to_string(mode_.face)) + "/" +
+           std::string(model::to_string(mode_.friction));
+  }
+  if (table_) return on_table_ ? "table" : "free";
+  return {};
+}
+
+std::vector<std::pair<std::string, double>> SerialChainPlant::final_values(const double* y) const {
+  std::vector<std::pair<std::string, double>> values;
+  for (int i = 0; i < m_; ++i) values.emplace_back("tool_x" + std::to_string(i + 1), y[2 * n_ + i]);
+  if (surface_) values.emplace_back("peg_depth", y[2 * n_] - surface_->surface_x1);
+  return values;
+}
+
+std::vector<std::string> SerialChainPlant::warnings() const {
+  std::vector<std::string> out;
+  if (saturated_samples_ > 0) {
+    out.push_back("torque limit active in " + std::to_string(saturated_samples_) + " samples");
+  }
+  if (damped_samples_ > 0) {
+    out.push_back("manipulability below " + std::to_string(guard_.manipulability) + " in " +
+                  std::to_string(damped_samples_) +
+                  " samples: damped pseudo-inverse, largest damping " +
+                  std::to_string(largest_damping_) + ", smallest manipulability " +
+                  std::to_string(smallest_manipulability_));
+  }
+  if (out_of_range_samples_ > 0) {
+    out.push_back("a joint outside its URDF limits in " + std::to_string(out_of_range_samples_) +
+                  " samples (the serial chain has no joint stops)");
+  }
+  return out;
+}
+
+}  // namespace hic::sim

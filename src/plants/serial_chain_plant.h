@@ -1,0 +1,84 @@
+#pragma once
+// A serial chain read from URDF (docs/serial-chain.md) carrying the passive tool of the arm
+// plant on a spring-damper, in a task space of m = 2 or 3 of the tool point's coordinates,
+// optionally against the planar surface with a hole (m = 2) or a half-space table (m = 3).
+// State: q (n), qd (n), then the tool p (m) and pd (m).
+//   D(q) qdd + C(q, qd) qd + g(q) + B qd = u - J^T F     chain (KDL), F = wrist force on the tool
+//   m_t pdd = F + F_contact(p, pd) + m_t S gravity        tool
+//   F = K_t (x - p) + B_t (v - pd)                        the wrist sensor reads the spring
+// The inner loop (eq. 3) in operational-space form with the controller's model of the chain
+// (model/operational_space.h), with the null-space posture term for redundant chains and a
+// damped pseudo-inverse near singularities (counted in the run's warnings).
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "model/contact_mode.h"
+#include "model/operational_space.h"
+#include "model/serial_chain.h"
+#include "model/surface_with_hole.h"
+#include "plants/controlled_plant.h"
+#include "scenario/scenario.h"
+
+namespace hic::sim {
+
+class SerialChainPlant final : public ControlledPlant {
+ public:
+  explicit SerialChainPlant(const scenario::Scenario& scenario);
+  ~SerialChainPlant() override;
+
+  int state_size() const override { return 2 * n_ + 2 * m_; }
+  bool derivative(double t, const double* y, double* ydot) const override;
+  int root_count() const override;
+  void roots(double t, const double* y, double* g) const override;
+  bool on_roots(double t, double* y, const int* directions) override;
+
+  int axes() const override { return m_; }
+  void initial_state(double* y) const override;
+  void measure(double t, const double* y, Sensors& out) const override;
+  void actuate(double t, const double* y, const double* a, const Sensors& measured) override;
+  std::vector<std::string> extra_columns() const override;
+  void extra_values(double t, const double* y, double* out) const override;
+  void extra_symbols(const double* y, double* q) const override;
+  std::string mode_name() const override;
+  std::vector<std::pair<std::string, double>> final_values(const double* y) const override;
+  std::vector<std::string> warnings() const override;
+
+ private:
+  struct Work;  // per-call scratch, sized once
+  void hold(const Eigen::VectorXd& u);
+  void task_state(const double* y, Eigen::VectorXd& x, Eigen::VectorXd& v) const;
+  Eigen::VectorXd spring_force(const double* y) const;  // F, N
+  model::TipLoad tip_load(const double* y) const;       // surface tasks only
+  double table_force(const double* y) const;            // N, normal push of the table
+  Eigen::VectorXd table_contact(const double* y) const;
+
+  int n_ = 0, m_ = 0;
+  std::unique_ptr<model::SerialChain> chain_, controller_;
+  model::TaskSpace task_;
+  model::PostureSpec posture_;
+  model::SingularityGuard guard_;
+  scenario::ToolSpec tool_;
+  Eigen::VectorXd gravity_task_;  // S gravity, m/s^2
+  std::optional<model::SurfaceParameters> surface_;
+  std::optional<scenario::TableSpec> table_;
+  model::ContactMode mode_;
+  bool on_table_ = false;
+  std::vector<double> torque_limit_;  // per joint, 0: none
+  std::vector<model::ChainJoint> joints_;
+  Eigen::VectorXd x0_, v0_;
+  Eigen::VectorXd u_;  // held joint actuation
+  std::unique_ptr<Work> work_;
+  long saturated_samples_ = 0;
+  bool saturated_now_ = false;
+  long damped_samples_ = 0;
+  double largest_damping_ = 0.0;
+  double smallest_manipulability_ = 1e300;
+  long out_of_range_samples_ = 0;
+  int surface_roots() const { return surface_ ? model::root_count(mode_) : 0; }
+};
+
+}  // namespace hic::sim
