@@ -176,7 +176,8 @@ void read_joint_controller(const JsonReader& reader, const nlohmann::json& value
     reader.fail(json_pointer_append(pointer, "type"),
                 "the '" + kControllerTypes[type] +
                     "' controller drives the joints of the revolute_prismatic arm; this plant "
-                    "is a 'port' (use \"type\": \"hic\")");
+                    "is a '" + std::string(scenario.is_port() ? "port" : "serial_chain") +
+                    "' (use \"type\": \"hic\")");
   }
   const auto& joints = reader.array(o.require("joints"), o.pointer("joints"));
   if (joints.size() != 2) {

@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <kdl/chainjnttojacdotsolver.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 #include <kdl/jntarrayvel.hpp>
@@ -18,9 +19,12 @@ struct SerialChain::Solvers {
   KDL::ChainFkSolverPos_recursive fk;
   KDL::ChainJntToJacSolver jac;
   KDL::ChainJntToJacDotSolver jacdot;
+  KDL::ChainIdSolver_RNE rne;  // C qd + g in one Newton-Euler pass (qdd = 0)
   // work arrays
   KDL::JntArray q, qd, out;
   KDL::JntArrayVel qv;
+  KDL::JntArray zero;
+  KDL::Wrenches no_wrench;
   KDL::JntSpaceInertiaMatrix H;
   KDL::Jacobian J;
   Eigen::LDLT<Eigen::MatrixXd> ldlt;
@@ -28,8 +32,8 @@ struct SerialChain::Solvers {
   Eigen::VectorXd rhs;
 
   Solvers(const KDL::Chain& c, const KDL::Vector& g, int n)
-      : chain(c), dyn(chain, g), fk(chain), jac(chain), jacdot(chain), q(n), qd(n), out(n),
-        qv(n), H(n), J(n), ldlt(n), D(n, n), rhs(n) {}
+      : chain(c), dyn(chain, g), fk(chain), jac(chain), jacdot(chain), rne(chain, g), q(n), qd(n), out(n),
+        qv(n), zero(n), no_wrench(chain.getNrOfSegments(), KDL::Wrench::Zero()), H(n), J(n), ldlt(n), D(n, n), rhs(n) {}
 
   void set_q(const Eigen::VectorXd& v) { q.data = v; }
 };
@@ -94,6 +98,16 @@ void SerialChain::gravity_torque(const Eigen::VectorXd& q, Eigen::VectorXd& g) c
   g = s_->out.data;
 }
 
+void SerialChain::bias_torque(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                              Eigen::VectorXd& h) const {
+  check_size(q, n_, "q");
+  check_size(qd, n_, "qd");
+  s_->set_q(q);
+  s_->qd.data = qd;
+  check_kdl(s_->rne.CartToJnt(s_->q, s_->qd, s_->zero, s_->no_wrench, s_->out), "CartToJnt");
+  h = s_->out.data;
+}
+
 void SerialChain::damping_torque(const Eigen::VectorXd& qd, Eigen::VectorXd& b) const {
   check_size(qd, n_, "qd");
   b.resize(n_);
@@ -131,10 +145,8 @@ void SerialChain::joint_acceleration(const Eigen::VectorXd& q, const Eigen::Vect
   check_size(tau, n_, "tau");
   mass_matrix(q, s_->D);
   Eigen::VectorXd& rhs = s_->rhs;
-  coriolis(q, qd, rhs);
+  bias_torque(q, qd, rhs);  // one Newton-Euler pass for C qd + g
   rhs = tau - rhs;
-  gravity_torque(q, qdd);  // qdd as scratch
-  rhs -= qdd;
   for (int i = 0; i < n_; ++i) rhs(i) -= description_.joints[static_cast<std::size_t>(i)].damping * qd(i);
   s_->ldlt.compute(s_->D);  // D is symmetric positive definite
   qdd = s_->ldlt.solve(rhs);

@@ -10,8 +10,7 @@
 // representation: base frame, reference point at the tool point, so xdd = J qdd + Jd qd).
 // The tool point is the origin of the tip link's frame plus `tool_offset` in that frame.
 //
-// The solvers keep work arrays, so an instance is not thread-safe; every call reuses
-// pre-allocated storage (no allocation after construction).
+// The solvers keep work arrays, so an instance is not thread-safe.
 #include <memory>
 #include <vector>
 
@@ -41,6 +40,9 @@ class SerialChain {
   void coriolis(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, Eigen::VectorXd& c) const;
   // g(q) = dV/dq
   void gravity_torque(const Eigen::VectorXd& q, Eigen::VectorXd& g) const;
+  // C qd + g in one Newton-Euler pass (ChainIdSolver_RNE with qdd = 0): what
+  // joint_acceleration uses, half the cost of coriolis() + gravity_torque()
+  void bias_torque(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, Eigen::VectorXd& h) const;
   // B qd, the URDF's viscous joint damping
   void damping_torque(const Eigen::VectorXd& qd, Eigen::VectorXd& b) const;
 

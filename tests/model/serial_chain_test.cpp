@@ -160,6 +160,19 @@ TEST_P(SerialChainIdentities, CoriolisIsChristoffelForm) {
   }
 }
 
+TEST_P(SerialChainIdentities, OneNewtonEulerPassEqualsCoriolisPlusGravity) {
+  auto chain = load(GetParam());
+  Sampler s;
+  VectorXd c, g, h;
+  for (int k = 0; k < kSamples; ++k) {
+    const VectorXd q = sample_q(*chain, s), qd = s.vec(chain->joints(), 2.0);
+    chain->coriolis(q, qd, c);
+    chain->gravity_torque(q, g);
+    chain->bias_torque(q, qd, h);
+    EXPECT_LT((h - c - g).norm(), 1e-12 * std::max(1.0, h.norm())) << GetParam().file;
+  }
+}
+
 TEST_P(SerialChainIdentities, GravityIsGradientOfPotential) {
   // g(q) from KDL's Newton-Euler pass vs dV/dq of V = -sum m_i gravity . c_i (centres of mass
   // from forward kinematics): independent code paths.
