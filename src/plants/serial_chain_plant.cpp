@@ -43,6 +43,7 @@ Eigen::Vector3d vec3(const double v[3]) { return {v[0], v[1], v[2]}; }
 
 SerialChainPlant::SerialChainPlant(const scenario::Scenario& s) : work_(std::make_unique<Work>()) {
   const auto& spec = std::get<scenario::SerialChainPlant>(s.plant);
+  file_ = s.file;
   const model::UrdfChain description =
       model::urdf_chain_from_file(spec.urdf, spec.base, spec.tip);
   joints_ = description.joints;
@@ -91,7 +92,8 @@ void SerialChainPlant::initial_state(double* y) const {
     q = model::inverse_kinematics(*chain_, task_, x0_, posture_.q0);
   } catch (const std::domain_error&) {
     throw InputError("the initial tool position is out of the chain's reach from the posture "
-                     "q (inverse kinematics did not converge)");
+                     "q (inverse kinematics did not converge)",
+                     {file_, "/initial/x", std::nullopt});
   }
   const Eigen::VectorXd qd = model::joint_velocity(*chain_, task_, q, v0_);
   // The tool hangs at rest on its spring: K_t (x - p) = -m_t S gravity.

@@ -56,6 +56,7 @@ class SerialChainPlant final : public ControlledPlant {
   double table_force(const double* y) const;            // N, normal push of the table
   Eigen::VectorXd table_contact(const double* y) const;
 
+  std::string file_;  // the scenario's, for errors
   int n_ = 0, m_ = 0;
   std::unique_ptr<model::SerialChain> chain_, controller_;
   model::TaskSpace task_;

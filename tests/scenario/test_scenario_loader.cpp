@@ -2,12 +2,14 @@
 // overrides, dependency order of latches, default transitions, expression contexts, the arm.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
 
 #include "common/error.h"
 #include "io/scenario_loader.h"
+#include "scenario/symbols.h"
 
 namespace hic::io {
 namespace {
@@ -344,6 +346,26 @@ TEST(UserNames, FollowTheRules) {
                           "xm1", "vm2", "Fm10", "sin", "clamp"}) {
     EXPECT_NE(check_user_name(bad), "") << bad;
   }
+}
+
+
+// The serial chain's URDF is read at load time: its six joints name q1..q6 for guards, the
+// task letters give the axes, and the URDF's efforts are not copied into torque_limit.
+TEST(SerialChainLoader, PumaScenarioHasSixJointSymbolsAndThreeAxes) {
+  const scenario::Scenario s =
+      load_scenario(std::string(HIC_SOURCE_DIR) + "/scenarios/puma_table_line.json");
+  const auto* chain = std::get_if<scenario::SerialChainPlant>(&s.plant);
+  ASSERT_NE(chain, nullptr);
+  EXPECT_EQ(chain->joints(), 6);
+  EXPECT_EQ(s.axes(), 3);
+  EXPECT_EQ(chain->task_axes, (std::vector<int>{0, 1, 2}));
+  const auto names = scenario::measured_symbols(s);
+  EXPECT_NE(std::find(names.begin(), names.end(), "q6"), names.end());
+  EXPECT_EQ(std::find(names.begin(), names.end(), "q7"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "F3"), names.end());
+  EXPECT_FALSE(chain->torque_limit.has_value());
+  ASSERT_TRUE(chain->table.has_value());
+  EXPECT_DOUBLE_EQ(chain->table->normal[2], 1.0);
 }
 
 }  // namespace

@@ -56,4 +56,11 @@ expect_exit 2 "$FIG6" --csv "$WORK/g.csv" --from 10 --to 1
 expect_in "$WORK/err" "--from"
 expect_exit 2 "$WORK/missing.json"
 
+
+# The serial chain (PUMA from URDF, three task axes): each task axis as a port whose mass is
+# the operational-space inertia Lambda_ii at the initial position (docs/serial-chain.md).
+PUMA=$SRC/scenarios/puma_table_line.json
+expect_exit 0 "$PUMA"
+expect_in "$WORK/out" "scenario puma_table_line (serial_chain plant)"
+expect_in "$WORK/out" "stage 'line', axis 3: force control"
 finish
