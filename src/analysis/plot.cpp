@@ -58,16 +58,23 @@ void datablock(std::ostream& out, const std::string& name, const PlotSeries& s) 
     throw InputError("series '" + s.label + "' has " + std::to_string(s.x.size()) +
                      " x values and " + std::to_string(s.y.size()) + " y values");
   }
+  const bool with_z = !s.z.empty();
+  if (with_z && s.z.size() != s.x.size()) {
+    throw InputError("series '" + s.label + "' has " + std::to_string(s.x.size()) +
+                     " x values and " + std::to_string(s.z.size()) + " z values");
+  }
   out << '$' << name << " << EOD\n";
   bool gap = false;
   for (std::size_t i = 0; i < s.x.size(); ++i) {
-    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
+    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || (with_z && !std::isfinite(s.z[i]))) {
       if (!gap) out << '\n';
       gap = true;
       continue;
     }
     gap = false;
-    out << format_shortest(s.x[i]) << ' ' << format_shortest(s.y[i]) << '\n';
+    out << format_shortest(s.x[i]) << ' ' << format_shortest(s.y[i]);
+    if (with_z) out << ' ' << format_shortest(s.z[i]);
+    out << '\n';
   }
   out << "EOD\n";
 }
@@ -80,7 +87,7 @@ void panel_commands(std::ostream& out, const PlotPanel& p, std::size_t index, bo
       << '\n';
   out << "set xlabel " << quoted(p.xlabel) << "\nset ylabel " << quoted(p.ylabel) << '\n';
   out << (p.log_x ? "set logscale x\nset format x \"%g\"\n" : "set format x \"% h\"\n");
-  out << (p.equal_aspect ? "set size ratio -1\n" : "set size noratio\n");
+  out << (p.equal_aspect && !p.three_d ? "set size ratio -1\n" : "set size noratio\n");
   for (std::size_t m = 0; m < p.markers.size(); ++m) {
     const auto& mk = p.markers[m];
     out << "set arrow from " << format_shortest(mk.x) << ", graph 0 to " << format_shortest(mk.x)
@@ -88,10 +95,13 @@ void panel_commands(std::ostream& out, const PlotPanel& p, std::size_t index, bo
     out << "set label " << quoted(mk.label) << " at " << format_shortest(mk.x)
         << ", graph 0.97 left offset 0.3,0 font \",8\" tc rgb \"#555555\"\n";
   }
-  out << "plot ";
+  // 3-D: splot, z labelled
+  if (p.three_d) out << "set zlabel " << quoted(p.zlabel) << " rotate parallel\n";
+  out << (p.three_d ? "splot " : "plot ");
   for (std::size_t s = 0; s < p.series.size(); ++s) {
     const auto& series = p.series[s];
-    out << (s ? ", \\\n     " : "") << "$d" << index << '_' << s << " using 1:2 with "
+    out << (s ? ", \\\n     " : "") << "$d" << index << '_' << s
+        << (p.three_d ? " using 1:2:3 with " : " using 1:2 with ")
         << (series.style.empty() ? "lines lw 1.5" : series.style) << " title "
         << quoted(series.label);
   }

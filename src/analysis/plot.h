@@ -13,6 +13,7 @@ struct PlotSeries {
   std::vector<double> x, y;  // same length; NaN breaks the line
   std::string label;         // legend entry
   std::string style;         // gnuplot "with" clause; "" = "lines lw 1.5"
+  std::vector<double> z;     // a 3-D panel's third coordinate (same length); empty in 2-D
 };
 
 struct VerticalMarker {
@@ -25,6 +26,8 @@ struct PlotPanel {
   std::string xlabel, ylabel;  // with units: "time t (s)"
   bool log_x = false;
   bool equal_aspect = false;            // same scale on both axes (a path in the plane)
+  bool three_d = false;                 // gnuplot splot of (x, y, z), e.g. a tool path in 3-D
+  std::string zlabel;
   std::vector<VerticalMarker> markers;  // stage boundaries
 };
 

@@ -63,7 +63,7 @@ const std::vector<double>& numeric_column(const Trace& trace, const std::string&
 
 PlotSeries series(const Trace& trace, const std::string& x, const std::string& y, std::string label,
                   std::string style = "") {
-  return {numeric_column(trace, x), numeric_column(trace, y), std::move(label), std::move(style)};
+  return {numeric_column(trace, x), numeric_column(trace, y), std::move(label), std::move(style), {}};
 }
 
 }  // namespace
@@ -183,6 +183,29 @@ Figure peg_figure(int number, const Trace& trace,
       throw InputError("--figure " + std::to_string(number) +
                        ": the figures reproduced are 11, 12 and 13 (the peg in the hole)");
   }
+}
+
+Figure path3d_figure(const Trace& trace, const std::string& title) {
+  if (!trace.index_of("x3")) {
+    throw InputError(trace.source + ": --path3d needs a three-axis trace (no column x3)");
+  }
+  PlotPanel panel;
+  panel.three_d = true;
+  auto path = [&](const char* a, const char* b, const char* c, const char* label) {
+    PlotSeries s{numeric_column(trace, a), numeric_column(trace, b), label, "", numeric_column(trace, c)};
+    panel.series.push_back(std::move(s));
+  };
+  path("x1", "x2", "x3", "wrist x");
+  if (trace.index_of("p1") && trace.index_of("p2") && trace.index_of("p3")) {
+    path("p1", "p2", "p3", "tool tip p");
+  }
+  panel.xlabel = "x1 (m)";
+  panel.ylabel = "x2 (m)";
+  panel.zlabel = "x3 (m)";
+  Figure f;
+  f.title = title.empty() ? "tool path: " + trace.source : title;
+  f.panels = {std::move(panel)};
+  return f;
 }
 
 Figure bode_figure(const Trace& analysis, const std::vector<std::string>& stems,

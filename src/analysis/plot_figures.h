@@ -32,6 +32,11 @@ Figure trace_figure(const Trace& trace, const std::vector<std::string>& columns,
 Figure peg_figure(int number, const Trace& trace,
                   const std::optional<scenario::SurfaceSpec>& surface);
 
+// The tool path in 3-D (gnuplot splot): the wrist (x1, x2, x3) and, when present, the tool
+// tip (p1, p2, p3) of a three-axis serial-chain trace (docs/serial-chain.md). Throws
+// InputError when the trace has no x3.
+Figure path3d_figure(const Trace& trace, const std::string& title);
+
 // Magnitude (dB) and phase (deg) panels against log omega for the curves "<stem>" of an
 // analysis CSV (columns "<stem>.dB", "<stem>.deg"); all curves when `stems` is empty.
 Figure bode_figure(const Trace& analysis, const std::vector<std::string>& stems,

@@ -27,6 +27,7 @@ struct PlotCliOptions {
   std::string output;
   std::string title;
   int figure = 0;        // 11, 12, 13: the peg-in-the-hole figures
+  bool path3d = false;   // the tool path in 3-D (splot)
   std::string scenario;  // for the surface of Fig. 11
   std::string bode;      // analysis CSV
   std::string script;    // also write the gnuplot script here
@@ -49,6 +50,12 @@ analysis::Figure make_figure(const PlotCliOptions& cli) {
   }
   if (cli.trace.empty()) throw InputError("nothing to plot: give TRACE.csv or --bode ANALYSIS.csv");
   const Trace trace = read_trace(cli.trace);
+  if (cli.path3d) {
+    if (!cli.columns.empty() || cli.figure != 0) {
+      throw InputError("--path3d chooses its own columns; drop --columns and --figure");
+    }
+    return analysis::path3d_figure(trace, cli.title);
+  }
   if (cli.figure != 0) {
     if (!cli.columns.empty()) throw InputError("--figure chooses its own columns; drop --columns");
     analysis::Figure f =
@@ -99,6 +106,8 @@ void setup_plot(CLI::App& app, int& exit_code) {
   sub->add_option("-o,--output", cli->output, "Output file, .svg or .png (default TRACE.svg)");
   sub->add_option("--title", cli->title, "Figure title");
   sub->add_option("--figure", cli->figure, "A peg-in-the-hole figure of the paper: 11, 12 or 13");
+  sub->add_flag("--path3d", cli->path3d,
+                "The tool path of a three-axis trace in 3-D (x1, x2, x3 and p1, p2, p3; splot)");
   sub->add_option("--scenario", cli->scenario,
                   "Scenario with the surface for --figure 11 (default: built-in peg_in_hole)");
   sub->add_option("--bode", cli->bode, "Bode plot of an analysis CSV (hic-sim analyze --csv)")

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -50,6 +51,28 @@ TEST(Plot, ScriptCarriesTheDataAndTheStageBoundaries) {
   EXPECT_EQ(std::count(script.begin() + start, script.begin() + end, '\n'), 101);
   EXPECT_NE(gnuplot_script(f, "out.PNG").find("pngcairo"), std::string::npos);
   EXPECT_THROW(gnuplot_script(f, "out.pdf"), InputError);
+}
+
+TEST(Plot, Path3dIsAnSplotOfThreeColumns) {
+  // a helix x = (cos t, sin t, t / 10) with its tool tip 1 mm below
+  std::string text = "t,x1,x2,x3,p1,p2,p3\n";
+  for (int i = 0; i < 50; ++i) {
+    const double t = 0.1 * i;
+    text += std::to_string(t) + "," + std::to_string(std::cos(t)) + "," +
+            std::to_string(std::sin(t)) + "," + std::to_string(t / 10) + "," +
+            std::to_string(std::cos(t)) + "," + std::to_string(std::sin(t)) + "," +
+            std::to_string(t / 10 - 1e-3) + "\n";
+  }
+  const Figure f = path3d_figure(parse_trace(text, "helix.csv"), "");
+  ASSERT_EQ(f.panels.size(), 1u);
+  EXPECT_TRUE(f.panels[0].three_d);
+  ASSERT_EQ(f.panels[0].series.size(), 2u);
+  const std::string script = gnuplot_script(f, "out.svg");
+  EXPECT_NE(script.find("splot $d0_0 using 1:2:3"), std::string::npos) << script.substr(0, 400);
+  EXPECT_NE(script.find("set zlabel"), std::string::npos);
+  // rows carry three numbers: the first data row of the wrist is "1 0 0"
+  EXPECT_NE(script.find("$d0_0 << EOD\n1 0 0\n"), std::string::npos);
+  EXPECT_THROW(path3d_figure(sample_trace(10), ""), InputError);  // no x3
 }
 
 TEST(Plot, UnknownColumnSuggestsTheNearest) {
