@@ -62,16 +62,23 @@ void datablock(std::ostream& out, const std::string& name, const PlotSeries& s) 
     throw InputError("series '" + s.label + "' has " + std::to_string(s.x.size()) +
                      " x values and " + std::to_string(s.y.size()) + " y values");
   }
+  const bool with_z = !s.z.empty();
+  if (with_z && s.z.size() != s.x.size()) {
+    throw InputError("series '" + s.label + "' has " + std::to_string(s.x.size()) +
+                     " x values and " + std::to_string(s.z.size()) + " z values");
+  }
   out << '$' << name << " << EOD\n";
   bool gap = false;
   for (std::size_t i = 0; i < s.x.size(); ++i) {
-    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
+    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || (with_z && !std::isfinite(s.z[i]))) {
       if (!gap) out << '\n';
       gap = true;
       continue;
     }
     gap = false;
-    out << format_shortest(s.x[i]) << ' ' << format_shortest(s.y[i]) << '\n';
+    out << format_shortest(s.x[i]) << ' ' << format_shortest(s.y[i]);
+    if (with_z) out << ' ' << format_shortest(s.z[i]);
+    out << '\n';
   }
   out << "EOD\n";
 }
@@ -109,7 +116,7 @@ void panel_commands(std::ostream& out, const PlotPanel& p, std::size_t index, bo
   // x: exactly the data (or the range asked for); y: a margin above and below the data, so
   // that a constant command at the top of the range stays visible (no extension to the tics).
   out << "set autoscale xfix\nset autoscale yfix\n";
-  out << (p.equal_aspect ? "set size ratio -1\nset offsets graph 0.02, graph 0.02, graph 0.02, "
+  out << (p.equal_aspect && !p.three_d ? "set size ratio -1\nset offsets graph 0.02, graph 0.02, graph 0.02, "
                            "graph 0.02\n"
                          : "set size noratio\nset offsets 0, 0, graph 0.05, graph 0.05\n");
   if (p.xrange.low || p.xrange.high) out << "set xrange " << range_text(p.xrange) << '\n';
@@ -121,7 +128,9 @@ void panel_commands(std::ostream& out, const PlotPanel& p, std::size_t index, bo
     out << "set label " << quoted(mk.label) << " at " << format_shortest(mk.x)
         << ", graph 0.97 left offset 0.3,0 font \",8\" tc rgb \"#555555\"\n";
   }
-  out << "plot ";
+  // 3-D: splot, z labelled
+  if (p.three_d) out << "set zlabel " << quoted(p.zlabel) << " rotate parallel\n";
+  out << (p.three_d ? "splot " : "plot ");
   for (std::size_t s = 0; s < p.series.size(); ++s) {
     const auto& series = p.series[s];
     std::string style = series.style;
@@ -129,8 +138,9 @@ void panel_commands(std::ostream& out, const PlotPanel& p, std::size_t index, bo
       style = std::string("lines lw 1.5 lc rgb \"") + kColours[s % kColourCount] + "\"" +
               (s >= kColourCount ? " dt 2" : "");
     }
-    out << (s ? ", \\\n     " : "") << "$d" << index << '_' << s << " using 1:2 with " << style
-        << " title " << quoted(series.label);
+    out << (s ? ", \\\n     " : "") << "$d" << index << '_' << s
+        << (p.three_d ? " using 1:2:3 with " : " using 1:2 with ") << style << " title "
+        << quoted(series.label);
   }
   out << '\n';
 }

@@ -14,6 +14,7 @@ struct PlotSeries {
   std::vector<double> x, y;  // same length; NaN breaks the line
   std::string label;         // legend entry
   std::string style;         // gnuplot "with" clause; "" = "lines lw 1.5"
+  std::vector<double> z;     // a 3-D panel's third coordinate (same length); empty in 2-D
 };
 
 struct VerticalMarker {
@@ -42,6 +43,8 @@ struct PlotPanel {
   bool log_x = false, log_y = false;
   AxisRange xrange, yrange;
   bool equal_aspect = false;            // same scale on both axes (a path in the plane)
+  bool three_d = false;                 // gnuplot splot of (x, y, z), e.g. a tool path in 3-D
+  std::string zlabel;
   std::vector<VerticalMarker> markers;  // stage boundaries
   KeyPlace key = KeyPlace::OutsideRight;
 };

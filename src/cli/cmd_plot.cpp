@@ -33,6 +33,7 @@ struct PlotCliOptions {
   std::string format;  // svg, png or pdf; default from the output's extension
   std::string title;
   int figure = 0;        // 11, 12, 13: the peg-in-the-hole figures
+  bool path3d = false;   // the tool path in 3-D (splot)
   std::string scenario;  // for the surface of Fig. 11
   std::string bode;      // analysis CSV
   std::string script;    // also write the gnuplot script here
@@ -47,6 +48,7 @@ struct PlotCliOptions {
 std::optional<scenario::SurfaceSpec> surface_of(const PlotCliOptions& cli) {
   const scenario::Scenario s = load_scenario_arg(cli.scenario);
   if (const auto* arm = std::get_if<scenario::ArmPlant>(&s.plant)) return arm->surface;
+  if (const auto* chain = std::get_if<scenario::SerialChainPlant>(&s.plant)) return chain->surface;
   return std::nullopt;
 }
 
@@ -62,6 +64,13 @@ analysis::Figure make_figure(const PlotCliOptions& cli) {
   }
   std::vector<Trace> traces;
   for (const auto& path : cli.traces) traces.push_back(read_trace_arg(path));
+  if (cli.path3d) {
+    if (!cli.columns.empty() || cli.figure != 0) {
+      throw InputError("--path3d chooses its own columns; drop --columns and --figure");
+    }
+    if (traces.size() > 1) throw InputError("--path3d draws one trace; give one TRACE");
+    return analysis::path3d_figure(traces.front(), cli.title);
+  }
   if (cli.figure != 0) {
     if (!cli.columns.empty()) throw InputError("--figure chooses its own columns; drop --columns");
     if (traces.size() > 1) throw InputError("--figure draws one trace; give one TRACE");
@@ -196,6 +205,8 @@ void setup_plot(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"svg", "png", "pdf"}));
   sub->add_option("--title", cli->title, "Figure title");
   sub->add_option("--figure", cli->figure, "A peg-in-the-hole figure of the paper: 11, 12 or 13");
+  sub->add_flag("--path3d", cli->path3d,
+                "The tool path of a three-axis trace in 3-D (x1, x2, x3 and p1, p2, p3; splot)");
   sub->add_option("--scenario", cli->scenario,
                   "Scenario with the surface for --figure 11 (default: built-in peg_in_hole)");
   sub->add_option("--bode", cli->bode, "Bode plot of an analysis CSV (hic-sim analyze --csv)")
