@@ -5,10 +5,12 @@
 #   FUZZ_BUILD_DIR       build directory (default build-fuzz), configured once, with ccache when
 #                        it is installed.
 #   FUZZ_JOBS            parallel build jobs (default 2).
+#   FUZZ_TIMEOUT         seconds one input may take (default 25: wall-clock, and a degree-64
+#                        impedance costs about 1 s of CPU under ASan, more on a loaded machine).
 # Each harness starts from its regression corpus (tests/fuzz/corpus/NAME, never written here)
 # plus a working corpus in $FUZZ_BUILD_DIR/corpus/NAME that grows across runs. A crash, a
-# sanitizer report, a leak, a timeout (10 s per input) or more than 2 GB of memory stops that
-# harness; the input is saved under $FUZZ_BUILD_DIR/artifacts/NAME/ and the script exits 1
+# sanitizer report, a leak, a timeout (FUZZ_TIMEOUT per input) or more than 2 GB of memory
+# stops that harness; the input is saved under $FUZZ_BUILD_DIR/artifacts/NAME/ and the script exits 1
 # after running the others. Prints one line per harness: executions, seconds, result.
 # See docs/reliability.md, "Fuzzing".
 set -euo pipefail
@@ -17,6 +19,7 @@ seconds="${1:-60}"
 shift || true
 build="${FUZZ_BUILD_DIR:-build-fuzz}"
 jobs="${FUZZ_JOBS:-2}"
+timeout="${FUZZ_TIMEOUT:-25}"
 
 launcher=()
 if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
@@ -48,7 +51,7 @@ for name in "${harnesses[@]}"; do
   if [[ -f "tests/fuzz/$name.dict" ]]; then dict=(-dict="tests/fuzz/$name.dict"); fi
   set +e
   "$build/tests/fuzz/fuzz_$name" "$work" "tests/fuzz/corpus/$name" "${dict[@]}" \
-    -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+    -max_total_time="$seconds" -timeout="$timeout" -rss_limit_mb=2048 -max_len=65536 \
     -print_final_stats=1 -artifact_prefix="$artifacts/" >"$log" 2>&1
   rc=$?
   set -e
