@@ -12,6 +12,9 @@ endif()
 option(HIC_SIM_BUILD_TESTS "Build the GoogleTest suites and CLI tests" ON)
 option(HIC_SIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(HIC_SIM_WERROR "Treat warnings in hic-sim's own code as errors" OFF)
+# The Python module (python/, docs/python.md) links the static layer libraries into a shared
+# object, and installed libraries may end up in a consumer's shared library: build them as PIC.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6.0 REQUIRED)
@@ -30,6 +33,8 @@ target_compile_options(hic_warnings INTERFACE
   $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 
 add_subdirectory(src)
+include(cmake/HicSimPython.cmake)     # the `hicsim` module (option HIC_SIM_PYTHON)
+include(cmake/HicSimPackaging.cmake)  # cmake --install, hicsimConfig.cmake, cpack -G DEB
 
 if(HIC_SIM_BUILD_TESTS)
   enable_testing()

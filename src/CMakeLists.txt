@@ -14,9 +14,12 @@
 configure_file(common/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/hic/version.h @ONLY)
 
 add_library(hic_common INTERFACE)
-target_include_directories(hic_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}
-                                                ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(hic_common INTERFACE hic_warnings)
+# Installed headers keep the same relative paths under include/hicsim (cmake/HicSimPackaging.cmake);
+# the warning flags are ours and stay out of an installed consumer's build.
+target_include_directories(hic_common INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                                $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+                                                $<INSTALL_INTERFACE:include/hicsim>)
+target_link_libraries(hic_common INTERFACE $<BUILD_INTERFACE:hic_warnings>)
 
 function(hic_add_layer name)
   add_library(hic_${name} STATIC)

@@ -6,6 +6,7 @@ target_sources(hic_analysis PRIVATE
   sampled_data.cpp
   frequency_response.cpp
   analysis_report.cpp
+  duality_report.cpp
   plot.cpp
   plot_figures.cpp
 )

@@ -1,19 +1,15 @@
 // hic-sim check-duality: the duality principle (section III-C, algebra/duality.h) for every
 // stage and axis of a scenario, or for one environment/manipulator pair given on the command
 // line. The library decides; this file only gathers the pairs and prints.
-#include <cmath>
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "algebra/duality.h"
 #include "algebra/impedance_parser.h"
 #include "algebra/polynomial.h"
-#include "analysis/sampled_data.h"
+#include "analysis/duality_report.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
 #include "cli/guarded.h"
@@ -33,66 +29,13 @@ struct CheckDualityOptions {
   bool json = false;
 };
 
-struct Check {
-  std::optional<std::string> stage;  // none for the command-line form
-  int axis = 1;                      // 1-based
-  std::string environment_text;
-  std::string manipulator_text;
-  Rational environment;
-  Rational manipulator;
-  DualityResult result;
-  std::string reason;  // result.reason, placed: "stage 'push', axis 1: ..."
-  // At the scenario's controller rate, with the realisation the simulator uses (docs/analysis.md);
-  // none for the command-line form, which has no rate.
-  std::optional<analysis::SampledDataResult> sampled;
-  bool ok() const { return result.ok() && (!sampled || sampled->ok()); }
-};
-
-Check make_check(std::optional<std::string> stage, int axis, std::string environment_text,
-                 Rational environment, std::string manipulator_text, Rational manipulator,
-                 ControlMode mode) {
-  Check check{std::move(stage),
-              axis,
-              std::move(environment_text),
-              std::move(manipulator_text),
-              std::move(environment),
-              std::move(manipulator),
-              {},
-              "",
-              std::nullopt};
-  check.result = check_duality(check.environment, check.manipulator, mode);
-  if (!check.result.reason.empty()) {
-    const std::string where =
-        check.stage ? "stage '" + *check.stage + "', axis " + std::to_string(axis) + ": " : "";
-    check.reason = where + check.result.reason;
-  }
-  return check;
-}
+// The checks and their JSON live in the library (analysis/duality_report.h), shared with the
+// Python module.
+using Check = analysis::DualityCheck;
 
 std::vector<Check> checks_of_scenario(const CheckDualityOptions& options) {
-  const auto scenario =
-      io::load_scenario(options.scenario, io::parse_parameter_assignments(options.parameters));
-  std::vector<Check> checks;
-  for (const auto& stage : scenario.stages) {
-    for (std::size_t i = 0; i < stage.axes.size(); ++i) {
-      const auto& axis = stage.axes[i];
-      checks.push_back(make_check(stage.name, static_cast<int>(i) + 1, axis.environment.text,
-                                  axis.environment.Z, axis.manipulator.text, axis.manipulator.Z,
-                                  axis.mode));
-    }
-  }
-  // scenario_ports comes in the same stage-major order as the checks above.
-  const auto ports = analysis::scenario_ports(scenario);
-  for (std::size_t k = 0; k < checks.size() && k < ports.size(); ++k) {
-    Check& c = checks[k];
-    if (!c.result.realizable) continue;
-    c.sampled = analysis::sampled_data_stability(ports[k].port);
-    if (!c.sampled->ok()) {
-      const std::string where = "stage '" + *c.stage + "', axis " + std::to_string(c.axis) + ": ";
-      c.reason += (c.reason.empty() ? where : "; ") + c.sampled->message;
-    }
-  }
-  return checks;
+  return analysis::duality_checks(
+      io::load_scenario(options.scenario, io::parse_parameter_assignments(options.parameters)));
 }
 
 Rational parse_option_impedance(const std::string& option, const std::string& text,
@@ -114,46 +57,9 @@ std::vector<Check> checks_of_options(const CheckDualityOptions& options) {
   Rational environment = parse_option_impedance("--env", options.environment, parameters);
   Rational manipulator = parse_option_impedance("--manipulator", options.manipulator, parameters);
   const ControlMode mode = parse_control_mode(options.mode);
-  return {make_check(std::nullopt, 1, options.environment, std::move(environment),
-                     options.manipulator, std::move(manipulator), mode)};
-}
-
-nlohmann::json to_json(const std::vector<Check>& checks, bool ok) {
-  nlohmann::json out = {{"ok", ok}, {"checks", nlohmann::json::array()}};
-  for (const auto& c : checks) {
-    const auto& r = c.result;
-    nlohmann::json poles = nlohmann::json::array();
-    for (const auto& p : r.closed_loop_poles) poles.push_back({p.real(), p.imag()});
-    nlohmann::json error = nullptr;
-    if (r.steady_state_error && std::isfinite(*r.steady_state_error)) error = *r.steady_state_error;
-    out["checks"].push_back({
-        {"stage", c.stage ? nlohmann::json(*c.stage) : nlohmann::json(nullptr)},
-        {"axis", c.axis},
-        {"mode", to_string(r.mode)},
-        {"environment",
-         {{"impedance", c.environment_text},
-          {"reduced", c.environment.to_string()},
-          {"class", to_string(r.environment_class)}}},
-        {"manipulator",
-         {{"impedance", c.manipulator_text},
-          {"reduced", c.manipulator.to_string()},
-          {"class", to_string(r.manipulator_class)}}},
-        {"realizable", r.realizable},
-        {"dual", r.dual},
-        {"closed_loop_stable", r.closed_loop_stable},
-        {"steady_state_error", error},
-        {"reason", c.reason},
-        {"sampled_data", c.sampled
-                             ? nlohmann::json{{"verdict", analysis::to_string(c.sampled->verdict)},
-                                              {"stable", c.sampled->ok()},
-                                              {"sample_rate", c.sampled->sample_rate},
-                                              {"spectral_radius", c.sampled->spectral_radius},
-                                              {"message", c.sampled->message}}
-                             : nlohmann::json(nullptr)},
-        {"poles", poles},
-    });
-  }
-  return out;
+  return {analysis::make_duality_check(std::nullopt, 1, options.environment,
+                                       std::move(environment), options.manipulator,
+                                       std::move(manipulator), mode)};
 }
 
 std::string yes_no(bool value) {
@@ -216,10 +122,9 @@ int run_check_duality(const CheckDualityOptions& options) {
     throw InputError("give either a SCENARIO file or --env/--manipulator/--mode, not both");
   }
   const auto checks = from_file ? checks_of_scenario(options) : checks_of_options(options);
-  bool ok = true;
-  for (const auto& c : checks) ok = ok && c.ok();
+  const bool ok = analysis::all_ok(checks);
   if (options.json) {
-    std::cout << to_json(checks, ok).dump(2) << '\n';
+    std::cout << analysis::duality_report_json(checks, ok).dump(2) << '\n';
   } else {
     if (from_file) std::cout << options.scenario << '\n';
     print_table(checks, ok, std::cout);

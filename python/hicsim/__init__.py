@@ -1,0 +1,235 @@
+"""hicsim: the hic-sim scenario simulator for hybrid impedance control, from Python.
+
+A thin layer over the same C++ libraries as the ``hic-sim`` command line (docs/python.md):
+
+    import hicsim
+    s = hicsim.Scenario.load("scenarios/peg_in_hole.json").with_params(Bf=300)
+    r = hicsim.run(s)
+    print(r.outcome, r.stages)
+    r.trace["F1"]            # numpy array, one value per trace row
+    r.to_pandas()            # a DataFrame (needs pandas)
+    hicsim.check_duality(s)["ok"]
+    hicsim.check_duality(env="Be + Ke/s", manipulator="M*s + B", mode="force",
+                         params={"Be": 20, "Ke": 2000, "M": 1, "B": 50})
+
+Reports (``run(...).summary``, ``check_duality``, ``analyze``, ``diff``) have the fields of
+the CLI's ``--json`` output (docs/trace-format.md, docs/duality.md, docs/analysis.md,
+docs/diff.md), as dicts and lists. Invalid input raises :class:`InputError`, a ValueError
+whose ``pointer`` attribute is the JSON pointer of the bad value.
+"""
+from __future__ import annotations
+
+import os
+from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence, Union
+
+import numpy as np
+
+from . import _core
+from ._core import InputError, Scenario, Trace
+
+__all__ = [
+    "InputError", "Scenario", "Trace", "Outcome", "RunResult", "run", "check_duality",
+    "analyze", "diff", "read_trace", "__version__",
+]
+__version__: str = _core.__version__
+
+# Defaults of hicsim.diff: those of `hic-sim diff` (analysis/trace_diff.h), kept there.
+DEFAULT_ATOL: float = _core.DEFAULT_ATOL
+DEFAULT_RTOL: float = _core.DEFAULT_RTOL
+
+
+class Outcome:
+    """How a run ended (engine/outcome.h): ``status`` ("completed", "stage timed out",
+    "guard never fired", "solver failed", "diverged", "plant failed", "interrupted"),
+    ``message``, ``time`` (s) and ``stage``. ``str(outcome)`` is the status."""
+
+    __slots__ = ("status", "message", "time", "stage")
+
+    def __init__(self, status: str, message: str, time: float, stage: str) -> None:
+        self.status = status
+        self.message = message
+        self.time = time
+        self.stage = stage
+
+    @property
+    def ok(self) -> bool:
+        """True when the run completed."""
+        return self.status == "completed"
+
+    def __str__(self) -> str:
+        return self.status
+
+    def __repr__(self) -> str:
+        return (f"Outcome(status={self.status!r}, time={self.time!r}, stage={self.stage!r}, "
+                f"message={self.message!r})")
+
+    def __eq__(self, other: object) -> bool:
+        if isinstance(other, str):
+            return self.status == other
+        if isinstance(other, Outcome):
+            return (self.status, self.message, self.time, self.stage) == (
+                other.status, other.message, other.time, other.stage)
+        return NotImplemented
+
+    __hash__ = None  # type: ignore[assignment]
+
+
+class RunResult:
+    """One run of a scenario, kept in memory.
+
+    ``trace``: dict column name -> numpy array, in the trace file's column order: ``t`` (s),
+    ``stage`` (str) and the plant's columns (docs/trace-format.md). ``summary``: the dict of
+    ``hic-sim run --json`` (its ``trace.path`` is "": nothing was written). ``outcome``,
+    ``stages`` (list of {"name", "entered"}), ``ok``."""
+
+    def __init__(self, scenario: Scenario, raw: Dict[str, Any]) -> None:
+        self.scenario = scenario
+        self.summary: Dict[str, Any] = raw["summary"]
+        names = np.asarray(raw["stage_names"], dtype=str)
+        trace: Dict[str, np.ndarray] = {"t": raw["t"], "stage": names[raw["stage_codes"]]}
+        for name, column in zip(raw["columns"], raw["values"]):
+            trace[name] = column
+        self.trace = trace
+        o = self.summary["outcome"]
+        self.outcome = Outcome(o["status"], o["message"], o["time"], o["stage"])
+
+    @property
+    def ok(self) -> bool:
+        return self.outcome.ok
+
+    @property
+    def stages(self) -> List[Dict[str, Any]]:
+        """The stages entered, in order: {"name": ..., "entered": t in s}."""
+        return self.summary["stages"]
+
+    @property
+    def columns(self) -> List[str]:
+        return list(self.trace)
+
+    def __len__(self) -> int:
+        return len(self.trace["t"])
+
+    def to_pandas(self):
+        """The trace as a pandas DataFrame (one column per trace column)."""
+        try:
+            import pandas
+        except ImportError as e:  # pandas is optional
+            raise ImportError("RunResult.to_pandas() needs pandas (Debian: python3-pandas)") from e
+        return pandas.DataFrame(self.trace)
+
+    def to_structured(self) -> np.ndarray:
+        """The trace as a numpy structured array (stage as a fixed-width string)."""
+        dtype = [(name, column.dtype) for name, column in self.trace.items()]
+        out = np.empty(len(self), dtype=dtype)
+        for name, column in self.trace.items():
+            out[name] = column
+        return out
+
+    def __repr__(self) -> str:
+        return (f"<hicsim.RunResult {self.scenario.name!r}: {self.outcome.status}, "
+                f"{len(self)} rows x {len(self.trace)} columns>")
+
+
+def run(scenario: Scenario, every: Optional[int] = None) -> RunResult:
+    """Runs ``scenario`` from its initial state to the end (or the first failure), in memory.
+
+    ``every``: one trace row every N controller samples (default: the scenario's
+    ``output.every``, as ``hic-sim run``); the last sample is always kept. A failed run is a
+    result with ``outcome.ok`` False, not an exception; a design that cannot be simulated
+    raises InputError. The GIL is released while it runs: Python threads run variants in
+    parallel (one Scenario may be shared by all of them)."""
+    if every is not None and every < 1:
+        raise ValueError("every must be a positive number of samples")
+    return RunResult(scenario, _core.run(scenario, every or 0))
+
+
+def check_duality(scenario: Optional[Scenario] = None, *, env: Optional[str] = None,
+                  manipulator: Optional[str] = None, mode: Optional[str] = None,
+                  params: Optional[Mapping[str, float]] = None) -> Dict[str, Any]:
+    """The duality principle (section III-C), realizability and stability, as
+    ``hic-sim check-duality --json``: {"ok": bool, "checks": [...]}.
+
+    Either every stage and axis of ``scenario`` (with the sampled-data verdict at its rate),
+    or one pair: ``check_duality(env="Be + Ke/s", manipulator="M*s + B", mode="force",
+    params={...})``."""
+    pair = (env, manipulator, mode)
+    if scenario is not None:
+        if any(x is not None for x in pair) or params is not None:
+            raise TypeError("give either a scenario or env/manipulator/mode, not both "
+                            "(use scenario.with_params for a scenario's parameters)")
+        return _core.check_duality_scenario(scenario)
+    if any(x is None for x in pair):
+        raise TypeError("give a scenario, or all of env, manipulator and mode")
+    return _core.check_duality_pair(env, manipulator, mode, dict(params or {}))
+
+
+def analyze(scenario: Scenario, *, omega: Optional[Sequence[float]] = None,
+            start: float = 0.1, stop: float = 1e4, points: int = 400, edges: bool = True,
+            sampled: bool = True) -> Dict[str, Any]:
+    """The closed loops of every stage and axis, as ``hic-sim analyze --json`` (poles, zeros,
+    DC gains, bandwidth, sampled-data verdict, stability edges), plus
+    ``"frequency_response": {"omega": array (rad/s), "curves": {name: complex array}}``
+    on ``omega`` (default: ``points`` log-spaced from ``start`` to ``stop`` rad/s, the CLI's
+    grid). Curve names are "<stage>.<axis>.<tf>" and, with ``sampled``,
+    "<stage>.<axis>.<tf>.sampled" (the discrete command responses; NaN above Nyquist)."""
+    grid = (_core.log_grid(start, stop, points) if omega is None
+            else [float(w) for w in np.asarray(omega, dtype=float).ravel()])
+    raw = _core.analyze(scenario, grid, edges, sampled)
+    report = raw["report"]
+    report["frequency_response"] = {"omega": raw["omega"], "curves": raw["responses"]}
+    return report
+
+
+TraceLike = Union[str, "os.PathLike[str]", RunResult, Trace, Mapping[str, Any], np.ndarray]
+
+
+def read_trace(path: Union[str, "os.PathLike[str]"]) -> Trace:
+    """Reads a trace CSV (docs/trace-format.md) as hic-sim diff does."""
+    return _core.read_trace(os.fspath(path))
+
+
+def _columns_of(data: Any) -> Iterable:
+    if isinstance(data, np.ndarray) and data.dtype.names:
+        return ((name, data[name]) for name in data.dtype.names)
+    if hasattr(data, "to_dict") and hasattr(data, "columns"):  # a pandas DataFrame
+        return ((str(name), data[name].to_numpy()) for name in data.columns)
+    return data.items()
+
+
+def _as_trace(data: Any, label: str) -> Trace:
+    if isinstance(data, Trace):
+        return data
+    if isinstance(data, (str, os.PathLike)):
+        return read_trace(data)
+    if isinstance(data, RunResult):
+        source = f"<run of {data.scenario.name}>"
+        data = data.trace
+    else:
+        source = label
+    columns = []
+    for name, values in _columns_of(data):
+        array = np.asarray(values)
+        if array.dtype.kind in "biuf":
+            columns.append((str(name), np.ascontiguousarray(array, dtype=np.float64)))
+        else:
+            columns.append((str(name), [str(v) for v in array.ravel()]))
+    return _core.make_trace(source, columns)
+
+
+def diff(expected: TraceLike, actual: TraceLike, *, atol: Optional[float] = None,
+         rtol: Optional[float] = None,
+         tolerances: Optional[Mapping[str, Mapping[str, float]]] = None,
+         interpolate: bool = False, ignore: Sequence[str] = ()) -> Dict[str, Any]:
+    """Compares two traces inside a tolerance tube, as ``hic-sim diff --json``
+    (docs/diff.md): a sample passes when |actual - expected| <= atol + rtol * range of the
+    expected column. The result's "same" is the verdict.
+
+    ``expected``/``actual``: a trace file path, a RunResult, a dict of arrays, a numpy
+    structured array, a pandas DataFrame, or a Trace. ``tolerances``: per column
+    {"F1": {"atol": 1e-3}, ...}; ``interpolate`` reads the actual trace at the expected
+    times; ``ignore`` lists columns to leave out."""
+    return _core.diff(_as_trace(expected, "<expected>"), _as_trace(actual, "<actual>"),
+                      DEFAULT_ATOL if atol is None else float(atol),
+                      DEFAULT_RTOL if rtol is None else float(rtol),
+                      {str(k): dict(v) for k, v in (tolerances or {}).items()},
+                      bool(interpolate), [str(c) for c in ignore])

@@ -1,0 +1,110 @@
+#include "py_run.h"
+
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "engine/simulation.h"
+#include "io/run_report.h"
+#include "json_to_python.h"
+#include "py_scenario.h"
+
+namespace py = pybind11;
+
+namespace hicsim {
+namespace {
+
+// Keeps every row: times, stage codes (an index into `stages`) and the values column-major
+// once finished, so that each column becomes one contiguous numpy array.
+class MemorySink final : public hic::sim::TraceSink {
+ public:
+  explicit MemorySink(std::size_t columns) : columns_(columns) {}
+
+  void row(double t, std::string_view stage, const double* values) override {
+    times_.push_back(t);
+    stage_codes_.push_back(code_of(stage));
+    values_.insert(values_.end(), values, values + columns_);
+  }
+
+  std::size_t rows() const { return times_.size(); }
+  const std::vector<double>& times() const { return times_; }
+  const std::vector<std::int32_t>& stage_codes() const { return stage_codes_; }
+  const std::vector<std::string>& stages() const { return stages_; }
+  double value(std::size_t row, std::size_t column) const {
+    return values_[row * columns_ + column];
+  }
+
+ private:
+  std::int32_t code_of(std::string_view stage) {
+    // Stages change rarely: the last one is almost always the answer.
+    if (!stages_.empty() && stages_[last_] == stage) return static_cast<std::int32_t>(last_);
+    for (std::size_t k = 0; k < stages_.size(); ++k) {
+      if (stages_[k] == stage) return static_cast<std::int32_t>(last_ = k);
+    }
+    stages_.emplace_back(stage);
+    return static_cast<std::int32_t>(last_ = stages_.size() - 1);
+  }
+
+  std::size_t columns_;
+  std::vector<double> times_;
+  std::vector<std::int32_t> stage_codes_;
+  std::vector<double> values_;  // row-major while running
+  std::vector<std::string> stages_;
+  std::size_t last_ = 0;
+};
+
+template <class T>
+py::array_t<T> to_array(const std::vector<T>& v) {
+  py::array_t<T> out(static_cast<py::ssize_t>(v.size()));
+  std::copy(v.begin(), v.end(), out.mutable_data());
+  return out;
+}
+
+// Returns the pieces hicsim.RunResult is made of (python/hicsim/__init__.py).
+py::dict run(const PyScenario& scenario, int every) {
+  if (every < 0) throw hic::InputError("every must be a positive number of samples");
+  std::vector<std::string> columns;
+  hic::sim::RunSummary summary;
+  std::unique_ptr<MemorySink> sink;
+  {
+    // Building the simulation checks the design (it may throw InputError): also without the GIL.
+    py::gil_scoped_release release;
+    hic::sim::Simulation simulation(scenario.model);
+    columns = simulation.trace_columns();
+    sink = std::make_unique<MemorySink>(columns.size());
+    summary = simulation.run(sink.get(), every > 0 ? every : scenario.model->output.every);
+  }
+  const hic::io::RunContext context{scenario.model->name, scenario.model->file, "",
+                                    summary.outcome.ok()};
+  const std::size_t rows = sink->rows();
+  py::array_t<double> values({static_cast<py::ssize_t>(columns.size()),
+                              static_cast<py::ssize_t>(rows)});
+  auto v = values.mutable_unchecked<2>();
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    for (std::size_t r = 0; r < rows; ++r) {
+      v(static_cast<py::ssize_t>(c), static_cast<py::ssize_t>(r)) = sink->value(r, c);
+    }
+  }
+  py::dict out;
+  out["columns"] = columns;
+  out["t"] = to_array(sink->times());
+  out["stage_codes"] = to_array(sink->stage_codes());
+  out["stage_names"] = sink->stages();
+  out["values"] = values;
+  out["summary"] = to_python(hic::io::run_report_json(summary, context));
+  return out;
+}
+
+}  // namespace
+
+void bind_run(py::module_& m) {
+  m.def("run", &run, py::arg("scenario"), py::arg("every") = 0,
+        "Runs `scenario` in memory (every: trace rows per controller samples, 0 = the "
+        "scenario's output.every). The GIL is released while the simulation runs.");
+}
+
+}  // namespace hicsim
