@@ -8,6 +8,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include "common/error.h"
 #include "engine/simulation.h"
 #include "io/run_report.h"
 #include "json_to_python.h"

@@ -9,12 +9,19 @@ GOLDEN = SOURCE_DIR / "tests" / "golden"
 
 
 def test_files_equal_the_cli(tmp_path, scenario_path):
+    every = (GOLDEN / "EVERY").read_text().strip()  # how the golden traces were written
     actual = tmp_path / "fig5.csv"
-    cli("run", scenario_path("fig5_resistive_position"), "-o", actual)
+    cli("run", scenario_path("fig5_resistive_position"), "--every", every, "-o", actual)
     expected = GOLDEN / "fig5_resistive_position.csv"
-    got = hicsim.diff(expected, actual)
-    assert got == cli_json("diff", expected, actual, "--json")
+    got = hicsim.diff(expected, actual, rtol=1e-5, atol=1e-6)  # docs/golden-traces.md
+    assert got == cli_json("diff", expected, actual, "--rtol", "1e-5", "--atol", "1e-6", "--json")
     assert got["same"] is True
+    # A different grid is a difference the report names, in both.
+    other = tmp_path / "every1.csv"
+    cli("run", scenario_path("fig5_resistive_position"), "-o", other)
+    got = hicsim.diff(expected, other)
+    assert got == cli_json("diff", expected, other, "--json")
+    assert got["same"] is False
 
 
 def test_a_run_against_its_cli_trace_is_the_same(tmp_path, scenario_path):
