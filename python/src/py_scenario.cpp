@@ -18,6 +18,9 @@ PyScenario PyScenario::from_document(nlohmann::json document, std::string label,
                                      ParameterMap overrides) {
   auto model = std::make_shared<const hic::scenario::Scenario>(
       hic::io::parse_scenario(document, label, overrides));
+  // As `hic-sim validate`: a design that cannot be simulated (improper impedance, Zm not
+  // realisable) is refused when loaded, not at the first run.
+  const hic::sim::Simulation check(model);
   return {std::move(document), std::move(label), std::move(overrides), std::move(model)};
 }
 

@@ -19,13 +19,13 @@ def test_scenario_with_params_equals_the_cli_with_param(scenario_path):
         cli_json("check-duality", scenario_path("peg_in_hole"), "--param", "Bf=300", "--json")
 
 
-@pytest.mark.parametrize("env,manipulator,mode", [
-    ("Be + Ke/s", "M*s + B", "force"),      # dual
-    ("Be + Ke/s", "M*s + B", "position"),   # capacitive environment under position: not dual
-    ("Me*s", "M*s + B + K/s", "position"),
+@pytest.mark.parametrize("env,manipulator,mode,params", [
+    ("Be + Ke/s", "M*s + B", "force", {"Be": 20, "Ke": 2000, "M": 1, "B": 50}),  # dual
+    # a capacitive environment under position control: not dual
+    ("Be + Ke/s", "M*s + B", "position", {"Be": 20, "Ke": 2000, "M": 1, "B": 50}),
+    ("Me*s", "M*s + B + K/s", "position", {"Me": 2, "M": 1, "B": 30, "K": 300}),
 ])
-def test_pair_form_equals_the_cli(env, manipulator, mode):
-    params = {"Be": 20, "Ke": 2000, "M": 1, "B": 50, "K": 300, "Me": 2}
+def test_pair_form_equals_the_cli(env, manipulator, mode, params):
     cli_params = [a for name, value in params.items() for a in ("--param", f"{name}={value}")]
     expected = cli_json("check-duality", "--env", env, "--manipulator", manipulator,
                         "--mode", mode, *cli_params, "--json")
