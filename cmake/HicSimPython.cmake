@@ -12,7 +12,7 @@ if(Python3_FOUND)
   find_package(pybind11 2.6 CONFIG QUIET)
 endif()
 set(_hic_python_found OFF)
-if(Python3_FOUND AND pybind11_FOUND)
+if(Python3_FOUND AND pybind11_FOUND AND NOT HIC_SIM_FUZZ)  # not in the sanitizer build
   set(_hic_python_found ON)
 endif()
 option(HIC_SIM_PYTHON "Build the Python module hicsim (needs pybind11, Python headers, numpy)"
