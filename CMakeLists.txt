@@ -14,6 +14,9 @@ option(HIC_SIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(HIC_SIM_WERROR "Treat warnings in hic-sim's own code as errors" OFF)
 option(HIC_SIM_FUZZ "Build the libFuzzer harnesses tests/fuzz/fuzz_* (clang only; scripts/fuzz.sh)"
        OFF)
+# The Python module (python/, docs/python.md) links the static layer libraries into a shared
+# object, and installed libraries may end up in a consumer's shared library: build them as PIC.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6.0 REQUIRED)
@@ -47,6 +50,8 @@ if(HIC_SIM_FUZZ)
 endif()
 
 add_subdirectory(src)
+include(cmake/HicSimPython.cmake)     # the `hicsim` module (option HIC_SIM_PYTHON)
+include(cmake/HicSimPackaging.cmake)  # cmake --install, hicsimConfig.cmake, cpack -G DEB
 
 if(HIC_SIM_BUILD_TESTS)
   enable_testing()

@@ -9,6 +9,7 @@ target_sources(hic_analysis PRIVATE
   joint_space_analysis.cpp
   frequency_response.cpp
   analysis_report.cpp
+  duality_report.cpp
   plot.cpp
   plot_figures.cpp
 )

@@ -16,7 +16,7 @@
 #include "algebra/duality.h"
 #include "algebra/impedance_parser.h"
 #include "algebra/polynomial.h"
-#include "analysis/design_checks.h"
+#include "analysis/duality_report.h"
 #include "analysis/sampled_data.h"
 #include "cli/commands.h"
 #include "cli/common_options.h"
@@ -42,53 +42,13 @@ struct CheckDualityOptions {
   CommonOptions common;
 };
 
-struct Check {
-  std::optional<std::string> stage;  // none for the command-line form
-  int axis = 1;                      // 1-based
-  std::string environment_text;
-  std::string manipulator_text;
-  Rational environment;
-  Rational manipulator;
-  DualityResult result;
-  std::string reason;  // result.reason, placed: "stage 'push', axis 1: ..."
-  // At the scenario's controller rate, with the realisation the simulator uses (docs/analysis.md);
-  // none for the command-line form, which has no rate.
-  std::optional<analysis::SampledDataResult> sampled;
-  bool ok() const { return result.ok() && (!sampled || sampled->ok()); }
-};
-
-Check make_check(std::optional<std::string> stage, int axis, std::string environment_text,
-                 Rational environment, std::string manipulator_text, Rational manipulator,
-                 ControlMode mode) {
-  Check check{std::move(stage),
-              axis,
-              std::move(environment_text),
-              std::move(manipulator_text),
-              std::move(environment),
-              std::move(manipulator),
-              {},
-              "",
-              std::nullopt};
-  check.result = check_duality(check.environment, check.manipulator, mode);
-  if (!check.result.reason.empty()) {
-    const std::string where =
-        check.stage ? "stage '" + *check.stage + "', axis " + std::to_string(axis) + ": " : "";
-    check.reason = where + check.result.reason;
-  }
-  return check;
-}
+// The checks and their JSON live in the library (analysis/duality_report.h), shared with the
+// Python module.
+using Check = analysis::DualityCheck;
 
 // The library's checks (analysis/design_checks.h), the same that `run` performs.
 std::vector<Check> checks_of_scenario(const CheckDualityOptions& options) {
-  const auto scenario = load_scenario_arg(options.scenario, options.parameters);
-  std::vector<Check> checks;
-  for (auto& a : analysis::check_design(scenario).axes) {
-    checks.push_back({a.stage, a.axis, std::move(a.environment_text),
-                      std::move(a.manipulator_text), std::move(a.environment),
-                      std::move(a.manipulator), std::move(a.duality), std::move(a.reason),
-                      std::move(a.sampled)});
-  }
-  return checks;
+  return analysis::duality_checks(load_scenario_arg(options.scenario, options.parameters));
 }
 
 Rational parse_option_impedance(const std::string& option, const std::string& text,
@@ -154,8 +114,8 @@ std::vector<Check> checks_of_options(const CheckDualityOptions& options) {
   } catch (const InputError& e) {
     throw InputError("--mode '" + options.mode + "': " + e.message());
   }
-  Check check = make_check(std::nullopt, 1, options.environment, environment, options.manipulator,
-                           manipulator, mode);
+  Check check = analysis::make_duality_check(std::nullopt, 1, options.environment, environment,
+                                             options.manipulator, manipulator, mode);
   if (options.sample_rate > 0.0 && check.result.realizable) {
     analysis::SampledPort port;
     port.robot_mass = options.robot_mass;
@@ -170,45 +130,6 @@ std::vector<Check> checks_of_options(const CheckDualityOptions& options) {
     }
   }
   return {check};
-}
-
-nlohmann::json to_json(const std::vector<Check>& checks, bool ok) {
-  nlohmann::json out = {{"ok", ok}, {"checks", nlohmann::json::array()}};
-  for (const auto& c : checks) {
-    const auto& r = c.result;
-    nlohmann::json poles = nlohmann::json::array();
-    for (const auto& p : r.closed_loop_poles) poles.push_back({p.real(), p.imag()});
-    nlohmann::json error = nullptr;
-    if (r.steady_state_error && std::isfinite(*r.steady_state_error)) error = *r.steady_state_error;
-    out["checks"].push_back({
-        {"stage", c.stage ? nlohmann::json(*c.stage) : nlohmann::json(nullptr)},
-        {"axis", c.axis},
-        {"mode", to_string(r.mode)},
-        {"environment",
-         {{"impedance", c.environment_text},
-          {"reduced", c.environment.to_string()},
-          {"class", to_string(r.environment_class)}}},
-        {"manipulator",
-         {{"impedance", c.manipulator_text},
-          {"reduced", c.manipulator.to_string()},
-          {"class", to_string(r.manipulator_class)}}},
-        {"realizable", r.realizable},
-        {"dual", r.dual},
-        {"closed_loop_stable", r.closed_loop_stable},
-        {"steady_state_error", error},
-        {"reason", c.reason},
-        {"sampled_data", c.sampled
-                             ? nlohmann::json{{"verdict", analysis::to_string(c.sampled->verdict)},
-                                              {"stable", c.sampled->ok()},
-                                              {"sample_rate", c.sampled->sample_rate},
-                                              {"spectral_radius", c.sampled->spectral_radius},
-                                              {"hidden_spectral_radius", c.sampled->hidden_radius},
-                                              {"message", c.sampled->message}}
-                             : nlohmann::json(nullptr)},
-        {"poles", poles},
-    });
-  }
-  return out;
 }
 
 std::string yes_no(bool value) {
@@ -274,10 +195,9 @@ int run_check_duality(const CheckDualityOptions& options) {
     throw InputError("--sample-rate is for --env/--manipulator; a SCENARIO has its own rate");
   }
   const auto checks = from_file ? checks_of_scenario(options) : checks_of_options(options);
-  bool ok = true;
-  for (const auto& c : checks) ok = ok && c.ok();
+  const bool ok = analysis::all_ok(checks);
   if (options.json) {
-    std::cout << to_json(checks, ok).dump(2) << '\n';
+    std::cout << analysis::duality_report_json(checks, ok).dump(2) << '\n';
   } else if (!options.common.quiet) {
     if (from_file) std::cout << options.scenario << '\n';
     print_table(checks, ok, std::cout);
