@@ -10,6 +10,7 @@
 # scenario  the scenario data model (plain structs, no JSON)
 # io        scenario loading and schema validation, trace writing and reading
 # analysis  trace comparison, frequency responses, sampled-data stability
+# sweep     parameter studies: sweep files, variants, threaded runs, shards, Slurm scripts
 # cli       the hic-sim executable: one file per subcommand, no physics
 configure_file(common/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/hic/version.h @ONLY)
 
@@ -24,7 +25,7 @@ function(hic_add_layer name)
   target_link_libraries(hic_${name} PUBLIC hic_common)
 endfunction()
 
-foreach(layer algebra model expr scenario design plants control engine io analysis)
+foreach(layer algebra model expr scenario design plants control engine io analysis sweep)
   hic_add_layer(${layer})
   add_subdirectory(${layer})
 endforeach()
@@ -33,6 +34,6 @@ add_library(hic_core INTERFACE)
 add_library(hic::core ALIAS hic_core)
 target_link_libraries(hic_core INTERFACE hic_algebra hic_model hic_expr hic_scenario hic_design
                                          hic_plants hic_control hic_engine
-                                         hic_io hic_analysis)
+                                         hic_io hic_analysis hic_sweep)
 
 add_subdirectory(cli)

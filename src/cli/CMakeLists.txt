@@ -7,6 +7,7 @@ add_executable(hic-sim
   cmd_diff.cpp
   cmd_analyze.cpp
   cmd_plot.cpp
+  cmd_sweep.cpp
 )
 target_link_libraries(hic-sim PRIVATE hic_core CLI11::CLI11)
 install(TARGETS hic-sim RUNTIME DESTINATION bin)

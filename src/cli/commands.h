@@ -11,4 +11,5 @@ void setup_run(CLI::App& app, int& exit_code);
 void setup_diff(CLI::App& app, int& exit_code);
 void setup_analyze(CLI::App& app, int& exit_code);
 void setup_plot(CLI::App& app, int& exit_code);
+void setup_sweep(CLI::App& app, int& exit_code);
 }  // namespace hic::cli

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   hic::cli::setup_diff(app, exit_code);
   hic::cli::setup_analyze(app, exit_code);
   hic::cli::setup_plot(app, exit_code);
+  hic::cli::setup_sweep(app, exit_code);
 
   try {
     app.parse(argc, argv);

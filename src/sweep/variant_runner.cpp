@@ -1,0 +1,229 @@
+#include "sweep/variant_runner.h"
+
+#include <chrono>
+#include <filesystem>
+
+#include "common/error.h"
+#include "engine/simulation.h"
+#include "expr/symbol_table.h"
+#include "io/scenario_loader.h"
+#include "io/trace_writer.h"
+#include "plants/plant_factory.h"
+#include "scenario/symbols.h"
+#include "sweep/duality_verdicts.h"
+#include "sweep/stage_metrics_sink.h"
+
+namespace hic::sweep {
+
+namespace {
+
+// The names the plant reports at the end of a run (RunSummary::plant_values), read from a
+// plant built on the base scenario the way the simulation builds it.
+std::vector<std::string> plant_value_names(const scenario::Scenario& s) {
+  expr::SymbolTable symbols;
+  symbols.define("t");
+  symbols.define("ts");
+  for (const auto& [name, value] : s.parameters) symbols.define(name, value);
+  for (const auto& name : scenario::measured_symbols(s)) symbols.define(name);
+  for (const auto& stage : s.stages)
+    for (const auto& latch : stage.latches) symbols.define(latch.name);
+  const auto plant = sim::make_plant(s, symbols);
+  std::vector<double> y(static_cast<std::size_t>(plant->state_size()));
+  plant->initial_state(y.data());
+  std::vector<std::string> names;
+  for (const auto& [name, value] : plant->final_values(y.data())) names.push_back(name);
+  return names;
+}
+
+// Outcome words as column values: "stage timed out" -> "stage_timed_out".
+std::string status_word(const char* text) {
+  std::string out(text);
+  for (char& c : out)
+    if (c == ' ') c = '_';
+  return out;
+}
+
+// A kept trace (the sweep's "trace": {"keep": true}) behind the metrics sink.
+class TraceFileSink : public sim::TraceSink {
+ public:
+  explicit TraceFileSink(io::TraceWriter& writer) : writer_(&writer) {}
+  void row(double t, std::string_view stage, const double* values) override {
+    writer_->row(t, stage, values);
+  }
+
+ private:
+  io::TraceWriter* writer_;
+};
+
+std::string axis_name(const char* what, std::size_t i) { return what + std::to_string(i + 1); }
+
+}  // namespace
+
+VariantRunner::VariantRunner(const SweepSpec& spec) : spec_(&spec) {
+  std::vector<scenario::ParameterMap> parameters;
+  for (const auto& base : spec.scenarios) {
+    BaseLayout layout{io::parse_scenario(base.document, base.file), {}};
+    try {
+      layout.plant_values = plant_value_names(layout.scenario);
+    } catch (const InputError& e) {
+      throw e.within(base.file, "");
+    }
+    parameters.push_back(layout.scenario.parameters);
+    bases_.push_back(std::move(layout));
+  }
+  expansion_ = std::make_unique<Expansion>(spec, std::move(parameters));
+
+  columns_.add("index");
+  if (spec.scenarios.size() > 1) columns_.add("scenario");
+  for (const auto& name : expansion_->parameter_names()) columns_.add(name);
+  columns_.add("status");
+  columns_.add("message");
+  const MetricSet& m = spec.metrics;
+  if (m.outcome) {
+    columns_.add("end_time");
+    columns_.add("end_stage");
+  }
+  for (const auto& base : bases_) {
+    const auto& s = base.scenario;
+    if (m.stages)
+      for (const auto& stage : s.stages) columns_.add("enter." + stage.name);
+  }
+  for (const auto& base : bases_) {
+    const auto& s = base.scenario;
+    if (!m.final_values) break;
+    for (std::size_t i = 0; i < static_cast<std::size_t>(s.axes()); ++i)
+      for (const char* q : {"x", "v", "F"}) columns_.add("final." + axis_name(q, i));
+    for (const auto& name : base.plant_values) columns_.add("final." + name);
+    for (std::size_t j = 0; j < s.controller.joints.size(); ++j) {
+      for (const char* q : {"rms_error", "max_error", "final_error"})
+        columns_.add("joint" + std::to_string(j + 1) + "." + q);
+    }
+  }
+  for (const auto& base : bases_) {
+    if (!m.stage_metrics) break;
+    for (const auto& stage : base.scenario.stages) {
+      for (std::size_t i = 0; i < static_cast<std::size_t>(base.scenario.axes()); ++i) {
+        const bool force = i < stage.axes.size() && stage.axes[i].mode == ControlMode::Force;
+        const std::string at = stage.name + ".";
+        columns_.add(at + axis_name("max_abs_F", i));
+        if (i < stage.axes.size() && !force) columns_.add(at + axis_name("rms_x_error", i));
+        if (force) {
+          columns_.add(at + axis_name("rms_F_error", i));
+          columns_.add(at + axis_name("F_overshoot", i));
+          columns_.add(at + axis_name("F_settling", i));
+        }
+      }
+    }
+  }
+  if (m.duality) {
+    for (const char* name :
+         {"duality_ok", "duality_failed", "sampled_ok", "max_spectral_radius", "duality_reason"})
+      columns_.add(name);
+  }
+  if (m.wall_time) columns_.add("wall_time");
+}
+
+std::size_t VariantRunner::parameter_columns() const {
+  return 1 + (spec_->scenarios.size() > 1 ? 1 : 0) + expansion_->parameter_names().size();
+}
+
+std::vector<std::string> VariantRunner::identity(std::int64_t index) const {
+  const Variant v = expansion_->variant(index);
+  std::vector<std::string> out{std::to_string(index)};
+  if (spec_->scenarios.size() > 1) out.push_back(spec_->scenarios[v.scenario].label);
+  for (const double value : v.values) out.push_back(format_cell(value));
+  return out;
+}
+
+Row VariantRunner::run(std::int64_t index, const std::string& trace_dir) const {
+  const auto start = std::chrono::steady_clock::now();
+  RowBuilder row(columns_, index);
+  std::string status = "error";
+  try {
+    const Variant v = expansion_->variant(index);
+    if (spec_->scenarios.size() > 1) row.set("scenario", spec_->scenarios[v.scenario].label);
+    const auto& names = expansion_->parameter_names();
+    for (std::size_t k = 0; k < names.size(); ++k) row.set(names[k], v.values[k]);
+    fill_run(v, row, trace_dir, status);
+  } catch (const InputError& e) {
+    status = "invalid";
+    row.set("message", std::string(e.what()));
+  } catch (const std::exception& e) {
+    status = "error";
+    row.set("message", std::string(e.what()));
+  }
+  const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
+  row.set("wall_time", wall.count());
+  return row.take(status);
+}
+
+void VariantRunner::fill_run(const Variant& v, RowBuilder& row, const std::string& trace_dir,
+                             std::string& status) const {
+  const BaseScenario& base = spec_->scenarios[v.scenario];
+  const auto scenario = std::make_shared<const scenario::Scenario>(
+      io::parse_scenario(base.document, base.file, expansion_->overrides(v)));
+  const MetricSet& m = spec_->metrics;
+  if (m.duality) {
+    const DualityVerdicts d = duality_verdicts(*scenario);
+    if (d.checks > 0) {
+      row.set("duality_ok", d.ok);
+      row.set("duality_failed", static_cast<std::int64_t>(d.failed));
+      row.set("sampled_ok", d.sampled_ok);
+      row.set("max_spectral_radius", d.max_spectral_radius);
+      row.set("duality_reason", d.reason);
+    }
+  }
+  sim::Simulation simulation(scenario);
+  std::unique_ptr<io::TraceWriter> trace;
+  if (!trace_dir.empty()) {
+    trace = std::make_unique<io::TraceWriter>(
+        (std::filesystem::path(trace_dir) / ("variant-" + std::to_string(v.index) + ".csv")).string(),
+        simulation.trace_columns());
+  }
+  const bool watch = m.stage_metrics || trace;
+  std::unique_ptr<TraceFileSink> file_sink;
+  if (trace) file_sink = std::make_unique<TraceFileSink>(*trace);
+  StageMetricsSink sink(*scenario, simulation.trace_columns(), spec_->settling, file_sink.get(),
+                        spec_->trace.every);
+  const sim::RunSummary summary = simulation.run(watch ? &sink : nullptr, 1);
+  if (trace) summary.outcome.ok() ? trace->finish() : trace->finish_incomplete();
+
+  status = status_word(sim::to_string(summary.outcome.status));
+  row.set("message", summary.outcome.message);
+  row.set("end_time", summary.simulated_time);
+  row.set("end_stage", summary.outcome.stage.empty() && !summary.stages.empty()
+                           ? summary.stages.back().name
+                           : summary.outcome.stage);
+  for (const auto& entry : summary.stages) row.set("enter." + entry.name, entry.time);
+  for (std::size_t i = 0; i < summary.axes.size(); ++i) {
+    row.set("final." + axis_name("x", i), summary.axes[i].x);
+    row.set("final." + axis_name("v", i), summary.axes[i].v);
+    row.set("final." + axis_name("F", i), summary.axes[i].F);
+  }
+  for (const auto& [name, value] : summary.plant_values) row.set("final." + name, value);
+  for (std::size_t j = 0; j < summary.joints.size(); ++j) {
+    const std::string at = "joint" + std::to_string(j + 1) + ".";
+    row.set(at + "rms_error", summary.joints[j].rms_error);
+    row.set(at + "max_error", summary.joints[j].max_error);
+    row.set(at + "final_error", summary.joints[j].final_error);
+  }
+  if (!m.stage_metrics) return;
+  const auto metrics = sink.finish();
+  for (std::size_t s = 0; s < metrics.size(); ++s) {
+    const std::string at = scenario->stages[s].name + ".";
+    for (std::size_t i = 0; i < metrics[s].size(); ++i) {
+      const AxisStageMetrics& a = metrics[s][i];
+      if (!a.visited) continue;
+      row.set(at + axis_name("max_abs_F", i), a.max_abs_F);
+      if (a.force_mode) {
+        row.set(at + axis_name("rms_F_error", i), a.rms_F_error);
+        row.set(at + axis_name("F_overshoot", i), a.F_overshoot);
+        row.set(at + axis_name("F_settling", i), a.F_settling);
+      } else {
+        row.set(at + axis_name("rms_x_error", i), a.rms_x_error);
+      }
+    }
+  }
+}
+
+}  // namespace hic::sweep
