@@ -15,7 +15,7 @@ endfunction()
 # CLI tests run the built executable: tests/cli/*.sh get HIC_SIM and the source dir.
 set(HIC_SIM_EXE $<TARGET_FILE:hic-sim>)
 
-foreach(area algebra model expr scenario sim io analysis cli golden vsmfc)
+foreach(area algebra model expr scenario sim io analysis cli golden vsmfc sweep)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

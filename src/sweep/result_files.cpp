@@ -71,13 +71,13 @@ ResultMeta read_meta(const std::string& path) {
   }
 }
 
-LineIndex index_lines(const std::string& path) {
+LineIndex index_lines(const std::string& path, bool has_header) {
   std::ifstream in(path, std::ios::binary);
   if (!in) io_fail("read", path);
   LineIndex index;
   std::string line;
   std::uint64_t offset = 0;
-  bool first = true;
+  bool first = has_header;
   while (std::getline(in, line)) {
     if (in.eof()) break;  // no '\n': a line cut short
     if (first) {

@@ -38,7 +38,8 @@ struct LineIndex {
   std::vector<std::uint64_t> starts;  // byte offset of each complete row line
   std::uint64_t end = 0;              // offset after the last complete line
 };
-LineIndex index_lines(const std::string& path);
+// The CSV has a header line, the JSON lines file none.
+LineIndex index_lines(const std::string& path, bool has_header);
 
 // Cuts both files to the rows they have in common (drops a line half-written by a kill).
 void repair_in_step(const ResultPaths& paths, LineIndex& csv, LineIndex& jsonl);

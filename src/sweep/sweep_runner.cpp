@@ -43,8 +43,8 @@ std::vector<bool> read_done(const VariantRunner& runner, const Slice& slice,
     throw InputError("--resume: " + paths.csv + " holds another sweep or slice (the sweep file "
                      "or its scenarios changed); use another -o, or delete it to start over");
   }
-  LineIndex csv = index_lines(paths.csv);
-  LineIndex jsonl = index_lines(paths.jsonl);
+  LineIndex csv = index_lines(paths.csv, true);
+  LineIndex jsonl = index_lines(paths.jsonl, false);
   if (csv.header + "\n" != header)
     throw InputError("--resume: the columns of " + paths.csv + " are not this sweep's");
   repair_in_step(paths, csv, jsonl);
@@ -206,8 +206,8 @@ RunReport run_sweep(const SweepSpec& spec, const RunOptions& options, std::ostre
 
   // A resume appended its rows after the earlier ones: put the file back in index order.
   if (append) {
-    LineIndex csv = index_lines(paths.csv);
-    LineIndex jsonl = index_lines(paths.jsonl);
+    LineIndex csv = index_lines(paths.csv, true);
+    LineIndex jsonl = index_lines(paths.jsonl, false);
     const auto runs = sorted_runs(paths, csv, jsonl);
     if (runs.size() > 1) merge_runs(runs, csv.header, paths);
   }
@@ -253,8 +253,8 @@ RunReport merge_shards(const std::string& dir, std::ostream& log) {
     if (meta.fingerprint != first.fingerprint)
       throw InputError(paths.meta + " belongs to another sweep than shard " +
                        std::to_string(first.shard));
-    LineIndex csv = index_lines(paths.csv);
-    LineIndex jsonl = index_lines(paths.jsonl);
+    LineIndex csv = index_lines(paths.csv, true);
+    LineIndex jsonl = index_lines(paths.jsonl, false);
     const Slice slice{i, shards, meta.variants};
     if (!meta.complete || static_cast<std::int64_t>(csv.starts.size()) != slice.size() ||
         jsonl.starts.size() != csv.starts.size()) {

@@ -1,0 +1,10 @@
+# hic-sim sweep: determinism across -j, resume after a kill, shards, bad sweep files (CLI), and
+# a real Slurm cluster on localhost running the generated job array (slurm_test.sh).
+add_test(NAME cli_sweep
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_cli.sh $<TARGET_FILE:hic-sim>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_sweep PROPERTIES LABELS cli TIMEOUT 300)
+add_test(NAME sweep_slurm
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:hic-sim>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(sweep_slurm PROPERTIES LABELS slurm TIMEOUT 240 RUN_SERIAL TRUE)
