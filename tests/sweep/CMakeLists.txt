@@ -7,4 +7,4 @@ set_tests_properties(cli_sweep PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME sweep_slurm
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:hic-sim>
                  ${PROJECT_SOURCE_DIR})
-set_tests_properties(sweep_slurm PROPERTIES LABELS slurm TIMEOUT 240 RUN_SERIAL TRUE)
+set_tests_properties(sweep_slurm PROPERTIES LABELS slurm TIMEOUT 240 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
