@@ -8,3 +8,4 @@ add_test(NAME sweep_slurm
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:hic-sim>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(sweep_slurm PROPERTIES LABELS slurm TIMEOUT 240 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+hic_add_gtest(NAME test_sweep_lib SOURCES test_sweep_lib.cpp LIBS hic_sweep)
