@@ -22,8 +22,8 @@ std::string seconds_text(double s) {
 
 }  // namespace
 
-Progress::Progress(std::ostream& out, std::int64_t total, bool bar)
-    : out_(&out), total_(total), bar_(bar), start_(std::chrono::steady_clock::now()), last_(start_) {}
+Progress::Progress(std::ostream& out, std::int64_t total, bool bar, bool summary)
+    : out_(&out), total_(total), bar_(bar), summary_(summary), start_(std::chrono::steady_clock::now()), last_(start_) {}
 
 void Progress::update(std::int64_t done, std::int64_t failed) {
   if (!bar_) return;
@@ -48,6 +48,7 @@ void Progress::update(std::int64_t done, std::int64_t failed) {
 void Progress::finish(std::int64_t ran, std::int64_t failed, std::int64_t skipped, double seconds,
                       bool interrupted, const std::string& table) {
   if (bar_) *out_ << '\n';
+  if (!summary_) return;
   char line[96];
   std::snprintf(line, sizeof line, " in %.2f s (%.1f variants/s)", seconds,
                 seconds > 0 ? static_cast<double>(ran) / seconds : 0.0);

@@ -10,7 +10,8 @@ namespace hic::sweep {
 
 class Progress {
  public:
-  Progress(std::ostream& out, std::int64_t total, bool bar);
+  // `bar`: redraw a bar; `summary`: the line at the end (none at all when false).
+  Progress(std::ostream& out, std::int64_t total, bool bar, bool summary = true);
   void update(std::int64_t done, std::int64_t failed);  // redraws at most 5 times a second
   void finish(std::int64_t ran, std::int64_t failed, std::int64_t skipped, double seconds,
               bool interrupted, const std::string& table);
@@ -19,6 +20,7 @@ class Progress {
   std::ostream* out_;
   std::int64_t total_;
   bool bar_;
+  bool summary_;
   std::chrono::steady_clock::time_point start_, last_;
 };
 

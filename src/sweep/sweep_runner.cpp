@@ -78,10 +78,16 @@ class RowQueue {
     std::unique_lock lock(mutex_);
     while (true) {
       while (next_ < size && done[static_cast<std::size_t>(next_)]) ++next_;
-      if (next_ >= size || interrupt_requested()) return -1;
+      if (next_ >= size || stop_ || interrupt_requested()) return -1;
       if (next_ < written_ + window_) return next_++;
       room_.wait_for(lock, std::chrono::milliseconds(100));
     }
+  }
+  // Workers take nothing more (the writer failed).
+  void stop() {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+    room_.notify_all();
   }
   void put(std::int64_t position, std::optional<Row> row) {
     std::lock_guard lock(mutex_);
@@ -120,6 +126,7 @@ class RowQueue {
   std::condition_variable room_, arrived_;
   std::map<std::int64_t, std::optional<Row>> ready_;
   std::int64_t next_ = 0, written_ = 0, window_;
+  bool stop_ = false;
 };
 
 bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
@@ -179,7 +186,8 @@ RunReport run_sweep(const SweepSpec& spec, const RunOptions& options, std::ostre
   }
   const bool bar = options.progress == RunOptions::Progress::Bar ||
                    (options.progress == RunOptions::Progress::Auto && stderr_is_terminal());
-  Progress progress(log, slice.size() - report.skipped, bar);
+  Progress progress(log, slice.size() - report.skipped, bar,
+                    options.progress != RunOptions::Progress::None);
   std::int64_t lost = 0;
   const auto write_ready = [&](bool drain) {
     for (auto& row : queue.pop_ready(done, slice.size(), drain)) {
@@ -192,14 +200,22 @@ RunReport run_sweep(const SweepSpec& spec, const RunOptions& options, std::ostre
     }
     appender.flush();
   };
-  while (report.ran + lost < slice.size() - report.skipped) {
-    write_ready(false);
-    progress.update(report.ran, failed.load());
-    if (interrupt_requested()) break;
+  try {
+    while (report.ran + lost < slice.size() - report.skipped) {
+      write_ready(false);
+      progress.update(report.ran, failed.load());
+      if (interrupt_requested()) break;
+    }
+    for (auto& t : workers) t.join();
+    write_ready(true);
+    appender.close();
+  } catch (...) {
+    // The output failed (disk full, ...): let the workers end before reporting it.
+    queue.stop();
+    for (auto& t : workers)
+      if (t.joinable()) t.join();
+    throw;
   }
-  for (auto& t : workers) t.join();
-  write_ready(true);
-  appender.close();
   report.failed = failed.load();
   report.interrupted = interrupt_requested();
   report.complete = report.ran + report.skipped == slice.size();
@@ -224,6 +240,7 @@ RunReport merge_shards(const std::string& dir, std::ostream& log) {
   const auto start = Clock::now();
   // Every shard-I-of-N.meta.json in DIR; N from the first, all of one N.
   std::int64_t shards = -1;
+  if (!std::filesystem::is_directory(dir)) throw InputError(dir + ": not a directory");
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     const std::string name = entry.path().filename().string();
     if (name.rfind("shard-", 0) != 0 || name.size() < 10 ||
