@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/common_options.h"
 #include "cli/exit_codes.h"
 #include "cli/guarded.h"
 #include "common/error.h"
@@ -33,6 +34,7 @@ struct SweepOptions {
   std::vector<std::string> sbatch_options;
   std::string progress = "auto";
   std::string merge_dir;
+  CommonOptions common;
 };
 
 // "I/N" with 0 <= I < N.
@@ -90,6 +92,7 @@ int run_sweep_command(const SweepOptions& o) {
                : o.progress == "summary" ? sweep::RunOptions::Progress::Summary
                : o.progress == "none"    ? sweep::RunOptions::Progress::None
                                          : sweep::RunOptions::Progress::Auto;
+  if (o.common.quiet) r.progress = sweep::RunOptions::Progress::None;
   const auto report = sweep::run_sweep(spec, r, std::cerr);
   return report.complete ? kExitOk : kExitFailed;
 }
@@ -116,6 +119,7 @@ void setup_sweep(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<SweepOptions>();
   CLI::App* sub = app.add_subcommand("sweep", "Run a parameter study over a scenario");
   sub->footer(kFooter);
+  add_common_options(sub, o->common);
   sub->add_option("SWEEP", o->file, "Sweep file (JSON, docs/sweep.md)");
   sub->add_option("-o,--out", o->out_dir, "Output directory (default: <name>-sweep)")
       ->type_name("DIR");
