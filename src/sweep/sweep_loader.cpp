@@ -1,6 +1,7 @@
 #include "sweep/sweep_loader.h"
 
 #include <cmath>
+#include <limits>
 #include <filesystem>
 #include <set>
 
@@ -23,6 +24,12 @@ using io::json_pointer_append;
 const std::vector<std::string> kTopKeys = {"$schema", "name",    "description", "scenario",
                                            "scenarios", "grid",  "random",      "derived",
                                            "metrics", "settling", "trace"};
+// Bounds of the integer fields: far above any real sweep, low enough that counts and the Latin
+// hypercube permutations (32-bit strata) cannot overflow.
+constexpr std::int64_t kMaxSeed = std::numeric_limits<std::int64_t>::max();
+constexpr std::int64_t kMaxSamples = 100'000'000;
+constexpr std::int64_t kMaxEvery = 1'000'000'000;
+
 const std::vector<std::string> kMetricNames = {"outcome", "stages", "final", "stage_metrics",
                                                "duality", "wall_time"};
 
@@ -84,8 +91,9 @@ std::vector<double> read_spacing(const JsonReader& reader, const nlohmann::json&
   if (items.size() != 3) reader.fail(pointer, "expected [low, high, count]");
   const double low = reader.number(items[0], json_pointer_append(pointer, 0));
   const double high = reader.number(items[1], json_pointer_append(pointer, 1));
-  if (!items[2].is_number_integer() || items[2].get<std::int64_t>() < 1)
-    reader.fail(json_pointer_append(pointer, 2), "the count is an integer >= 1");
+  if (!items[2].is_number_integer() || items[2].get<std::int64_t>() < 1 ||
+      items[2].get<std::int64_t>() > kMaxSamples)
+    reader.fail(json_pointer_append(pointer, 2), "the count is an integer >= 1 (and <= 1e8)");
   const auto n = items[2].get<std::int64_t>();
   if (geometric && (low <= 0 || high <= 0))
     reader.fail(pointer, "logspace needs low > 0 and high > 0");
@@ -176,9 +184,9 @@ void read_random(const JsonObject& top, SweepSpec& spec) {
   const JsonReader& reader = top.reader();
   const JsonObject random(reader, top.require("random"), top.pointer("random"),
                           {"seed", "samples", "latin_hypercube", "parameters"}, "the random draws");
-  spec.random.seed = static_cast<std::uint64_t>(random.integer_or("seed", 0, 0));
+  spec.random.seed = static_cast<std::uint64_t>(random.integer_or("seed", 0, 0, kMaxSeed));
   if (!random.has("samples")) reader.fail(random.pointer(), "missing key 'samples'");
-  spec.random.samples = random.integer_or("samples", 1, 1);
+  spec.random.samples = random.integer_or("samples", 1, 1, kMaxSamples);
   if (random.has("latin_hypercube")) {
     const auto& v = random.require("latin_hypercube");
     if (!v.is_boolean())
@@ -238,7 +246,7 @@ void read_options(const JsonObject& top, SweepSpec& spec) {
         reader.fail(t.pointer("keep"), "expected true or false, got " + io::json_kind(t.require("keep")));
       spec.trace.keep = t.require("keep").get<bool>();
     }
-    spec.trace.every = static_cast<int>(t.integer_or("every", 1, 1));
+    spec.trace.every = static_cast<int>(t.integer_or("every", 1, 1, kMaxEvery));
   }
 }
 
