@@ -9,6 +9,7 @@ add_executable(hic-sim
   cmd_plot.cpp
   inputs.cpp
   common_options.cpp
+  cmd_sweep.cpp
 )
 target_link_libraries(hic-sim PRIVATE hic_core CLI11::CLI11)
 install(TARGETS hic-sim RUNTIME DESTINATION bin)
