@@ -8,6 +8,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include "analysis/design_checks.h"
 #include "common/error.h"
 #include "engine/simulation.h"
 #include "io/run_report.h"
@@ -79,8 +80,10 @@ py::dict run(const PyScenario& scenario, int every) {
     sink = std::make_unique<MemorySink>(columns.size());
     summary = simulation.run(sink.get(), every > 0 ? every : scenario.model->output.every);
   }
+  // The checks `hic-sim run` makes before it integrates, so that .summary equals run --json.
   const hic::io::RunContext context{scenario.model->name, scenario.model->file, "",
-                                    summary.outcome.ok()};
+                                    summary.outcome.ok(),
+                                    hic::analysis::check_design(*scenario.model).summary()};
   const std::size_t rows = sink->rows();
   py::array_t<double> values({static_cast<py::ssize_t>(columns.size()),
                               static_cast<py::ssize_t>(rows)});

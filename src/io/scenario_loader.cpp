@@ -241,6 +241,11 @@ Scenario parse_scenario(const nlohmann::json& document, const std::string& file_
   return scenario;
 }
 
+Scenario reparse_scenario(const nlohmann::json& document, const std::string& file_label,
+                          const ParameterMap& overrides) {
+  return build_scenario(document, file_label, overrides);
+}
+
 Scenario load_scenario(const std::string& path, const ParameterMap& overrides) {
   return parse_scenario(read_json_file(path), path, overrides);
 }

@@ -28,6 +28,11 @@ scenario::Scenario load_scenario(const std::string& path,
 scenario::Scenario parse_scenario(const nlohmann::json& document, const std::string& file_label,
                                   const scenario::ParameterMap& overrides = {});
 
+// The same for a document that parse_scenario has accepted before, with other overrides (the
+// variants of a sweep): the schema depends on the document alone, so it is not checked again.
+scenario::Scenario reparse_scenario(const nlohmann::json& document, const std::string& file_label,
+                                    const scenario::ParameterMap& overrides);
+
 // "NAME=VALUE" (the CLI's --param) -> {NAME, VALUE}; VALUE is a finite number. Throws
 // InputError naming the text otherwise.
 std::pair<std::string, double> parse_parameter_assignment(std::string_view text);

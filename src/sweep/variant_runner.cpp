@@ -161,7 +161,8 @@ void VariantRunner::fill_run(const Variant& v, RowBuilder& row, const std::strin
                              std::string& status) const {
   const BaseScenario& base = spec_->scenarios[v.scenario];
   const auto scenario = std::make_shared<const scenario::Scenario>(
-      io::parse_scenario(base.document, base.file, expansion_->overrides(v)));
+      // The base document passed the schema when the sweep was loaded (layout above).
+      io::reparse_scenario(base.document, base.file, expansion_->overrides(v)));
   const MetricSet& m = spec_->metrics;
   if (m.duality) {
     const DualityVerdicts d = duality_verdicts(*scenario);

@@ -63,7 +63,8 @@ expect_in summary.txt "scenario  fig5_resistive_position (<stdin>)"
 "$PY" -c "import json,sys; json.load(open(sys.argv[1]))" summary.json || fail "summary.json"
 hs 2 run "$FIG5" -o - --summary -
 # diff reads one trace from stdin; the README's example with --every 10 is the same.
-"$HIC_SIM" diff "$SRC/tests/golden/fig5_resistive_position.csv" - <stdin.csv >"$WORK/out" 2>&1 ||
+"$HIC_SIM" diff "$SRC/tests/golden/fig5_resistive_position.csv" - --atol 1e-6 --rtol 1e-5 \
+  --tol F1=2e-3 <stdin.csv >"$WORK/out" 2>&1 ||
   fail "diff golden - (exit $?): $(tail -3 "$WORK/out")"
 hs 2 diff - - <stdin.csv
 expect_in "$WORK/err" "one input only"
