@@ -96,7 +96,10 @@ set_property(GLOBAL APPEND PROPERTY HIC_SIM_PACKAGE_DEPENDENCIES
   "find_dependency(SUNDIALS 6.0)"
   "find_dependency(nlohmann_json 3.9)"
   "find_dependency(valijson)"
-  "find_dependency(muparser)")
+  "find_dependency(muparser)"
+  "find_dependency(urdfdom)"
+  "find_dependency(orocos_kdl)"
+  "find_dependency(Threads)")
 get_property(_hic_dependencies GLOBAL PROPERTY HIC_SIM_PACKAGE_DEPENDENCIES)
 list(JOIN _hic_dependencies "\n" HIC_SIM_FIND_DEPENDENCIES)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/hicsimConfig.cmake.in

@@ -78,14 +78,16 @@ std::size_t allocations_of_run(const char* file, double duration) {
 }
 
 // Doubling the simulated time must not add allocations in proportion to the samples (1000
-// per simulated second here): what a run allocates is set-up, stage entries and contact events.
+// per simulated second here): what a run allocates is set-up, stage entries (per-stage
+// metrics, the summary's list) and contact events, so both lengths end before the first stage
+// switch (the peg task's comes at 0.982 s).
 TEST(SimulationRuns, SampleLoopDoesNotAllocatePerSample) {
   for (const char* file : kScenarios) {
     SCOPED_TRACE(file);
-    const std::size_t shorter = allocations_of_run(file, 0.5);
-    const std::size_t longer = allocations_of_run(file, 1.0);
-    EXPECT_LT(longer, shorter + 20) << "allocations: " << shorter << " for 0.5 s, " << longer
-                                    << " for 1 s";
+    const std::size_t shorter = allocations_of_run(file, 0.4);
+    const std::size_t longer = allocations_of_run(file, 0.8);
+    EXPECT_LT(longer, shorter + 20) << "allocations: " << shorter << " for 0.4 s, " << longer
+                                    << " for 0.8 s";
   }
 }
 

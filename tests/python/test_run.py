@@ -116,7 +116,11 @@ def test_threads_give_the_serial_results(scenario_path):
 
 def test_the_gil_is_released_while_running(scenario_path):
     # While a run holds the GIL no other Python thread executes; this one counts 1 ms sleeps.
-    s = hicsim.Scenario.load(scenario_path("peg_in_hole"))
+    # Fig. 6 stretched to 300 s: long enough (a few tenths of a second at exact-ZOH speed)
+    # for the counter to tick many times.
+    d = hicsim.Scenario.load(scenario_path("fig6_capacitive_notch")).to_dict()
+    d["duration"] = 300.0
+    s = hicsim.Scenario.from_dict(d)
     done = threading.Event()
     ticks = []
 

@@ -35,7 +35,8 @@ SimRun run_method(const std::string& name, const std::string& method, double rto
   }
   document["solver"] = solver;
   document.erase("output");  // every sample
-  return run_json(document);
+  // Labelled with its real path: a serial-chain plant finds its URDF relative to it.
+  return run_scenario(io::parse_scenario(document, "scenarios/" + name + ".json", {}));
 }
 
 // The arm's contact face and limit flags are discrete: where a contact grazes (the tool
@@ -92,7 +93,8 @@ TEST_P(SchemeAgreement, EverySchemeAgreesWithConvergedCvode) {
   const std::string name = GetParam();
   const SimRun reference = run_method(name, "adams", 1e-10, 1e-12);
   ASSERT_TRUE(reference.summary.outcome.ok()) << reference.summary.outcome.message;
-  const Simulation probe(io::parse_scenario(load_json("scenarios/" + name + ".json"), "p", {}));
+  const Simulation probe(io::parse_scenario(load_json("scenarios/" + name + ".json"),
+                                            "scenarios/" + name + ".json", {}));
   const std::vector<std::string>& columns = probe.trace_columns();
   std::vector<std::string> methods = {"auto", "erk", "erk_arkode"};
   if (probe.scenario().is_port()) methods.push_back("exact_zoh");

@@ -6,7 +6,7 @@ Usage: run_doc_commands.py HIC_SIM SOURCE_DIR [FILE.md ...]
 
 A runnable block is a fenced ```sh block whose previous non-blank line is
 `<!-- runnable -->`. Every runnable block of one file runs, in order, in one bash shell, in a
-fresh directory that holds the repository's scenarios/, schemas/ and tests/ (read-only links)
+fresh directory that holds the repository's scenarios/, schemas/, tests/ and models/ (read-only links)
 and empty out/ and docs/figures/; `hic-sim` and `build/src/cli/hic-sim` both name the build's
 executable. Each command (backslash continuations joined) must exit 0, or the status named by
 a trailing `# exit N` comment.
@@ -83,7 +83,7 @@ def script_for(blocks):
 
 def workspace(hic_sim, src):
     work = tempfile.mkdtemp(prefix="hic-docs-")
-    for name in ("scenarios", "schemas", "tests"):
+    for name in ("scenarios", "schemas", "tests", "models"):
         os.symlink(os.path.join(src, name), os.path.join(work, name))
     os.makedirs(os.path.join(work, "out"))
     os.makedirs(os.path.join(work, "docs", "figures"))
