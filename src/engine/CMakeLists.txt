@@ -6,6 +6,7 @@ target_link_libraries(hic_engine PUBLIC hic_plants hic_control hic_expr hic_scen
 target_sources(hic_engine PRIVATE
   arkode_integrator.cpp
   cvode_integrator.cpp
+  sundials_callbacks.cpp
   dopri5_integrator.cpp
   exact_zoh_integrator.cpp
   integrator_factory.cpp

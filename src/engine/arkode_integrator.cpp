@@ -9,26 +9,12 @@
 #include <string>
 #include <vector>
 
+#include "engine/sundials_callbacks.h"
+
 namespace hic::sim {
 namespace {
 
-void check(int flag, const char* call) {
-  if (flag >= 0) return;
-  char* name = ERKStepGetReturnFlagName(flag);  // malloc'd
-  std::string message = std::string(call) + " failed: " + (name ? name : "unknown flag");
-  std::free(name);
-  throw SolverError(message);
-}
-
-int rhs_callback(double t, N_Vector y, N_Vector ydot, void* user) {
-  const auto* plant = static_cast<const Plant*>(user);
-  return plant->derivative(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)) ? 0 : 1;
-}
-
-int root_callback(double t, N_Vector y, double* g, void* user) {
-  static_cast<const Plant*>(user)->roots(t, N_VGetArrayPointer(y), g);
-  return 0;
-}
+void check(int flag, const char* call) { check_flag(flag, call, ERKStepGetReturnFlagName); }
 
 }  // namespace
 
@@ -53,7 +39,7 @@ ArkodeIntegrator::ArkodeIntegrator(Plant& plant, const scenario::SolverSpec& spe
   h_->y = N_VNew_Serial(n, h_->context);
   if (!h_->y) throw SolverError("N_VNew_Serial failed");
   std::copy(y0, y0 + n, N_VGetArrayPointer(h_->y));
-  h_->arkode = ERKStepCreate(rhs_callback, t0, h_->y, h_->context);
+  h_->arkode = ERKStepCreate(plant_rhs, t0, h_->y, h_->context);
   if (!h_->arkode) throw SolverError("ERKStepCreate failed");
   const auto table = options_.table >= 0 ? static_cast<ARKODE_ERKTableID>(options_.table)
                                          : ARKODE_DORMAND_PRINCE_7_4_5;
@@ -74,7 +60,7 @@ ArkodeIntegrator::~ArkodeIntegrator() = default;
 void ArkodeIntegrator::set_roots() {
   root_count_ = plant_.root_count();
   h_->root_info.assign(static_cast<std::size_t>(std::max(root_count_, 1)), 0);
-  check(ERKStepRootInit(h_->arkode, root_count_, root_count_ > 0 ? root_callback : nullptr),
+  check(ERKStepRootInit(h_->arkode, root_count_, root_count_ > 0 ? plant_roots : nullptr),
         "ERKStepRootInit");
   // Every root function is positive while its mode holds; only falling crossings end it.
   if (root_count_ > 0) {

@@ -12,28 +12,12 @@
 #include <cmath>
 #include <vector>
 
+#include "engine/sundials_callbacks.h"
+
 namespace hic::sim {
 namespace {
 
-void check(int flag, const char* call) {
-  if (flag >= 0) return;
-  // CVodeGetReturnFlagName returns a malloc'd string.
-  char* name = CVodeGetReturnFlagName(flag);
-  std::string message = std::string(call) + " failed: " + (name ? name : "unknown flag");
-  std::free(name);
-  throw SolverError(message);
-}
-
-int rhs_callback(double t, N_Vector y, N_Vector ydot, void* user) {
-  const auto* plant = static_cast<const Plant*>(user);
-  // A positive return asks CVODE to retry with a smaller step (recoverable).
-  return plant->derivative(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)) ? 0 : 1;
-}
-
-int root_callback(double t, N_Vector y, double* g, void* user) {
-  static_cast<const Plant*>(user)->roots(t, N_VGetArrayPointer(y), g);
-  return 0;
-}
+void check(int flag, const char* call) { check_flag(flag, call, CVodeGetReturnFlagName); }
 
 }  // namespace
 
@@ -70,7 +54,7 @@ CvodeIntegrator::CvodeIntegrator(Plant& plant, const scenario::SolverSpec& spec,
   const bool bdf = bdf_;
   h_->cvode = CVodeCreate(bdf ? CV_BDF : CV_ADAMS, h_->context);
   if (!h_->cvode) throw SolverError("CVodeCreate failed");
-  check(CVodeInit(h_->cvode, rhs_callback, t0, h_->y), "CVodeInit");
+  check(CVodeInit(h_->cvode, plant_rhs, t0, h_->y), "CVodeInit");
   check(CVodeSetUserData(h_->cvode, &plant_), "CVodeSetUserData");
   check(CVodeSStolerances(h_->cvode, spec.rtol, spec.atol), "CVodeSStolerances");
   check(CVodeSetMaxNumSteps(h_->cvode, 100000), "CVodeSetMaxNumSteps");
@@ -98,7 +82,7 @@ void CvodeIntegrator::sample(double t) {
 void CvodeIntegrator::set_roots() {
   root_count_ = plant_.root_count();
   h_->root_info.assign(static_cast<std::size_t>(std::max(root_count_, 1)), 0);
-  check(CVodeRootInit(h_->cvode, root_count_, root_count_ > 0 ? root_callback : nullptr),
+  check(CVodeRootInit(h_->cvode, root_count_, root_count_ > 0 ? plant_roots : nullptr),
         "CVodeRootInit");
   // Every root function is positive while its mode holds; only falling crossings end it.
   if (root_count_ > 0) {
