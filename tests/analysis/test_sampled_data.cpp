@@ -10,6 +10,7 @@
 #include "algebra/impedance_parser.h"
 #include "analysis/closed_loop.h"
 #include "analysis/sampled_data.h"
+#include "sampled_port.h"
 #include "io/scenario_loader.h"
 #include "engine/simulation.h"
 
@@ -18,16 +19,7 @@ namespace {
 
 using C = std::complex<double>;
 
-SampledPort port(const char* ze, const char* zm, ControlMode mode, double rate, double m_r = 1.0) {
-  SampledPort p;
-  p.robot_mass = m_r;
-  p.Ze = parse_impedance(ze, {});
-  p.Zm = parse_impedance(zm, {});
-  p.zm_text = zm;
-  p.mode = mode;
-  p.sample_rate = rate;
-  return p;
-}
+using test::port;
 
 std::vector<C> sorted_eigenvalues(const Eigen::MatrixXd& m) {
   const Eigen::EigenSolver<Eigen::MatrixXd> es(m, false);

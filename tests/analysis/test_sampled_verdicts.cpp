@@ -12,23 +12,14 @@
 #include "analysis/joint_space_analysis.h"
 #include "analysis/kalman_decomposition.h"
 #include "analysis/sampled_data.h"
+#include "sampled_port.h"
 
 namespace hic::analysis {
 namespace {
 
 using sim::test::json;
 
-SampledPort port(const std::string& ze, const std::string& zm, ControlMode mode, double rate,
-                 double m_r = 1.0) {
-  SampledPort p;
-  p.robot_mass = m_r;
-  p.Ze = parse_impedance(ze, {});
-  p.Zm = parse_impedance(zm, {});
-  p.zm_text = zm;
-  p.mode = mode;
-  p.sample_rate = rate;
-  return p;
-}
+using test::port;
 
 // --- the decomposition on systems whose hidden modes are known by construction ------------
 
