@@ -6,17 +6,14 @@
 #include <Eigen/Eigenvalues>
 
 #include "common/error.h"
+#include "algebra/polynomial.h"
 #include "control/joint_bounds.h"
 #include "control/reaching_condition.h"
 
 namespace hic::analysis {
 namespace {
 
-std::string number(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+std::string number(double value) { return format_number(value); }
 
 // s^2 + a1 s + a0
 LoopPoles quadratic(std::string name, double a1, double a0) {

@@ -14,6 +14,7 @@
 #include "cli/guarded.h"
 #include "cli/inputs.h"
 #include "common/error.h"
+#include "algebra/polynomial.h"
 #include "common/interrupt.h"
 #include "io/run_report.h"
 #include "io/run_size.h"
@@ -75,11 +76,7 @@ class WriterSink final : public sim::TraceSink {
   io::TraceWriter& writer_;
 };
 
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", value);
-  return text;
-}
+std::string number(double value) { return format_number(value); }
 
 // A run far larger than any figure of the paper is most likely a typo (1e9 s for 1e0 s):
 // refused before it starts, exit 2, unless --allow-long.

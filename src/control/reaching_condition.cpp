@@ -5,15 +5,12 @@
 
 #include <cstdio>
 #include "common/error.h"
+#include "algebra/polynomial.h"
 
 namespace hic::sim {
 namespace {
 
-std::string num(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", v);
-  return buffer;
-}
+std::string num(double value) { return format_number(value); }
 
 std::string entry(const char* what, int i, int j) {
   return std::string(what) + "(" + std::to_string(i + 1) + "," + std::to_string(j + 1) + ")";

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "algebra/polynomial.h"
 #include "control/joint_bounds.h"
 
 namespace hic::sim {
@@ -13,11 +14,7 @@ scenario::JointBounds bounds_of(const scenario::ControllerSpec& c) {
   return c.bounds ? *c.bounds : derive_bounds(*c.range);
 }
 
-std::string num(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", v);
-  return buffer;
-}
+std::string num(double value) { return format_number(value); }
 
 // "" when lo <= x <= hi (with a relative slack for rounding), else a description.
 std::string outside(const std::string& name, double x, double lo, double hi) {
