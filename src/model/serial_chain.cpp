@@ -70,6 +70,9 @@ SerialChain::SerialChain(UrdfChain description, const Eigen::Vector3d& gravity,
       KDL::Frame(KDL::Vector(tool_offset.x(), tool_offset.y(), tool_offset.z()))));
   s_ = std::make_unique<Solvers>(with_tool, KDL::Vector(gravity.x(), gravity.y(), gravity.z()),
                                  n_);
+  std::vector<double> damping;
+  for (const ChainJoint& j : description_.joints) damping.push_back(j.damping);
+  recursive_ = std::make_unique<ArticulatedChain>(with_tool, damping, gravity);
 }
 
 SerialChain::~SerialChain() = default;

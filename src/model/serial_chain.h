@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 
+#include "model/articulated_chain.h"
 #include "model/urdf_chain.h"
 
 namespace hic::model {
@@ -61,6 +62,11 @@ class SerialChain {
   double kinetic_energy(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const;
   double potential_energy(const Eigen::VectorXd& q) const;
 
+  // The same dynamics by our own O(n) recursive algorithms (model/articulated_chain.h),
+  // several times cheaper than the KDL calls above, which stay the tested reference.
+  // The plant's right-hand side and the inner loop use it.
+  const ArticulatedChain& recursive() const { return *recursive_; }
+
  private:
   struct Solvers;  // KDL solvers and their work arrays
   UrdfChain description_;
@@ -68,6 +74,7 @@ class SerialChain {
   Eigen::Vector3d tool_offset_;
   int n_ = 0;
   std::unique_ptr<Solvers> s_;
+  std::unique_ptr<ArticulatedChain> recursive_;
 };
 
 }  // namespace hic::model

@@ -1,0 +1,267 @@
+#include "model/articulated_chain.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <kdl/chain.hpp>
+#include <kdl/frames.hpp>
+#include <kdl/rigidbodyinertia.hpp>
+
+namespace hic::model {
+
+using Vector6d = ArticulatedChain::Vector6d;
+using Matrix6d = ArticulatedChain::Matrix6d;
+
+namespace {
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d s;
+  s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
+  return s;
+}
+
+Eigen::Vector3d to_eigen(const KDL::Vector& v) { return {v.x(), v.y(), v.z()}; }
+
+Eigen::Matrix3d to_eigen(const KDL::Rotation& r) {
+  Eigen::Matrix3d m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m(i, j) = r(i, j);
+  return m;
+}
+
+// Spatial inertia about the frame origin, angular part first:
+// [I_o, [h]x; [h]x^T, m 1], h = m c (Featherstone eq. 2.63).
+Matrix6d spatial_inertia(const KDL::RigidBodyInertia& I) {
+  const KDL::RotationalInertia Io = I.getRotationalInertia();  // about the origin
+  Eigen::Matrix3d Ir;
+  for (int j = 0; j < 3; ++j) {
+    KDL::Vector e;
+    e(j) = 1.0;
+    Ir.col(j) = to_eigen(Io * e);
+  }
+  const Eigen::Matrix3d h = skew(I.getMass() * to_eigen(I.getCOG()));
+  Matrix6d M;
+  M << Ir, h, h.transpose(), I.getMass() * Eigen::Matrix3d::Identity();
+  return M;
+}
+
+// v x m for motion vectors (Featherstone eq. 2.31)
+Vector6d cross_motion(const Vector6d& v, const Vector6d& m) {
+  Vector6d out;
+  out.head<3>() = v.head<3>().cross(m.head<3>());
+  out.tail<3>() = v.head<3>().cross(m.tail<3>()) + v.tail<3>().cross(m.head<3>());
+  return out;
+}
+
+// v x* f for force vectors (eq. 2.32)
+Vector6d cross_force(const Vector6d& v, const Vector6d& f) {
+  Vector6d out;
+  out.head<3>() = v.head<3>().cross(f.head<3>()) + v.tail<3>().cross(f.tail<3>());
+  out.tail<3>() = v.head<3>().cross(f.tail<3>());
+  return out;
+}
+
+// Rotation by angle q about the unit axis a (Rodrigues).
+Eigen::Matrix3d rotation(const Eigen::Vector3d& a, double q) {
+  const double s = std::sin(q), c = std::cos(q);
+  Eigen::Matrix3d R = (1.0 - c) * a * a.transpose();
+  R.diagonal().array() += c;
+  R += s * skew(a);
+  return R;
+}
+
+}  // namespace
+
+ArticulatedChain::ArticulatedChain(const KDL::Chain& chain, const std::vector<double>& damping,
+                                   const Eigen::Vector3d& gravity)
+    : gravity_(gravity) {
+  KDL::Frame acc = KDL::Frame::Identity();  // current frame in the last moving body's (or base)
+  for (unsigned k = 0; k < chain.getNrOfSegments(); ++k) {
+    const KDL::Segment& seg = chain.getSegment(k);
+    const KDL::Joint& joint = seg.getJoint();
+    if (joint.getType() == KDL::Joint::None) {
+      acc = acc * seg.pose(0.0);
+      if (!bodies_.empty()) {
+        // a fixed segment's inertia is carried by the moving body before it
+        bodies_.back().I += spatial_inertia(acc * seg.getInertia());
+      }
+      continue;
+    }
+    Body b;
+    b.prismatic = joint.getType() == KDL::Joint::TransAxis || joint.getType() == KDL::Joint::TransX ||
+                  joint.getType() == KDL::Joint::TransY || joint.getType() == KDL::Joint::TransZ;
+    const KDL::Frame pre = acc * KDL::Frame(joint.JointOrigin());
+    // Segment::getFrameToTip() is joint.pose(0) * f_tip; take the joint's zero pose out.
+    const KDL::Frame tip = joint.pose(0.0).Inverse() * seg.getFrameToTip();
+    b.pre_R = to_eigen(pre.M);
+    b.pre_p = to_eigen(pre.p);
+    b.tip_R = to_eigen(tip.M);
+    b.tip_p = to_eigen(tip.p);
+    b.axis = to_eigen(joint.JointAxis()).normalized();
+    b.axis_c = b.tip_R.transpose() * b.axis;
+    b.point_c = -b.tip_R.transpose() * b.tip_p;
+    b.S.head<3>() = b.prismatic ? Eigen::Vector3d::Zero() : b.axis_c;
+    b.S.tail<3>() = b.prismatic ? b.axis_c : Eigen::Vector3d(b.point_c.cross(b.axis_c));
+    b.I = spatial_inertia(seg.getInertia());
+    const std::size_t j = bodies_.size();
+    b.damping = j < damping.size() ? damping[j] : 0.0;
+    // Our pose formula against KDL's own, so that a joint type or a scale/offset this code
+    // does not handle cannot pass silently.
+    for (const double q : {0.0, 0.7, -1.9}) {
+      const Eigen::Matrix3d Rj = b.prismatic ? Eigen::Matrix3d::Identity() : rotation(b.axis, q);
+      const Eigen::Vector3d tj = b.prismatic ? Eigen::Vector3d(b.axis * q) : Eigen::Vector3d::Zero();
+      const Eigen::Matrix3d R = b.pre_R * Rj * b.tip_R;
+      const Eigen::Vector3d p = b.pre_p + b.pre_R * (Rj * b.tip_p + tj);
+      const KDL::Frame ref = acc * seg.pose(q);
+      if ((R - to_eigen(ref.M)).cwiseAbs().maxCoeff() > 1e-12 ||
+          (p - to_eigen(ref.p)).cwiseAbs().maxCoeff() > 1e-12) {
+        throw std::logic_error("articulated chain: joint '" + joint.getName() +
+                               "' has a form the recursive dynamics does not handle");
+      }
+    }
+    bodies_.push_back(b);
+    acc = KDL::Frame::Identity();
+  }
+  if (bodies_.empty()) throw std::logic_error("articulated chain: no moving joint");
+  tool_r_ = to_eigen(acc.p);
+}
+
+void ArticulatedChain::kinematics(const double* q, const double* qd) const {
+  Eigen::Matrix3d R0 = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d p0 = Eigen::Vector3d::Zero();
+  Vector6d v_parent = Vector6d::Zero();
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    const Body& b = bodies_[i];
+    if (b.prismatic) {
+      b.R = b.pre_R * b.tip_R;
+      b.p = b.pre_p + b.pre_R * (b.axis * q[i] + b.tip_p);
+    } else {
+      const Eigen::Matrix3d Rj = rotation(b.axis, q[i]);
+      b.R = b.pre_R * (Rj * b.tip_R);
+      b.p = b.pre_p + b.pre_R * (Rj * b.tip_p);
+    }
+    b.p0 = p0 + R0 * b.p;
+    b.R0 = R0 * b.R;
+    R0 = b.R0;
+    p0 = b.p0;
+    // X = [R^T, 0; -R^T [p]x, R^T]: motion vectors from the parent's frame to the body's
+    const Eigen::Matrix3d Rt = b.R.transpose();
+    b.X.topLeftCorner<3, 3>() = Rt;
+    b.X.topRightCorner<3, 3>().setZero();
+    b.X.bottomLeftCorner<3, 3>() = -Rt * skew(b.p);
+    b.X.bottomRightCorner<3, 3>() = Rt;
+    b.qd = qd[i];
+    const Vector6d vj = b.S * qd[i];
+    b.v = b.X * v_parent + vj;
+    b.c = cross_motion(b.v, vj);
+    v_parent = b.v;
+  }
+  const Body& last = bodies_.back();
+  tool_x_ = last.p0 + last.R0 * tool_r_;
+  tool_v_ = last.R0 * (last.v.tail<3>() + last.v.head<3>().cross(tool_r_));
+}
+
+// Articulated-body algorithm (Featherstone Table 7.1), the base accelerating at -g so that
+// gravity needs no force of its own.
+void ArticulatedChain::forward_dynamics(const double* tau, const Eigen::Vector3d& f,
+                                        double* qdd) const {
+  const int n = joints();
+  for (const Body& b : bodies_) {
+    b.IA = b.I;
+    b.pA = cross_force(b.v, b.I * b.v);
+  }
+  {
+    // the force on the arm at the tool point, as a spatial force in the last body's frame
+    const Body& last = bodies_.back();
+    const Eigen::Vector3d fb = last.R0.transpose() * f;
+    last.pA.head<3>() -= tool_r_.cross(fb);
+    last.pA.tail<3>() -= fb;
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    const Body& b = bodies_[static_cast<std::size_t>(i)];
+    b.U = b.IA * b.S;
+    b.d = b.S.dot(b.U);
+    b.u = tau[i] - b.damping * b.qd - b.S.dot(b.pA);
+    if (i == 0) break;
+    const Body& parent = bodies_[static_cast<std::size_t>(i - 1)];
+    const Matrix6d Ia = b.IA - b.U * b.U.transpose() / b.d;
+    const Vector6d pa = b.pA + Ia * b.c + b.U * (b.u / b.d);
+    parent.IA.noalias() += b.X.transpose() * Ia * b.X;
+    parent.pA.noalias() += b.X.transpose() * pa;
+  }
+  Vector6d a_parent;
+  a_parent << 0.0, 0.0, 0.0, -gravity_;
+  for (int i = 0; i < n; ++i) {
+    const Body& b = bodies_[static_cast<std::size_t>(i)];
+    const Vector6d a = b.X * a_parent + b.c;
+    qdd[i] = (b.u - b.U.dot(a)) / b.d;
+    b.a = a + b.S * qdd[i];
+    a_parent = b.a;
+  }
+}
+
+// Composite-rigid-body algorithm (Featherstone Table 6.2).
+void ArticulatedChain::mass_matrix(Eigen::MatrixXd& D) const {
+  const int n = joints();
+  D.resize(n, n);
+  for (const Body& b : bodies_) b.IA = b.I;
+  for (int i = n - 1; i > 0; --i) {
+    const Body& b = bodies_[static_cast<std::size_t>(i)];
+    bodies_[static_cast<std::size_t>(i - 1)].IA.noalias() += b.X.transpose() * b.IA * b.X;
+  }
+  for (int i = 0; i < n; ++i) {
+    const Body& b = bodies_[static_cast<std::size_t>(i)];
+    Vector6d F = b.IA * b.S;
+    D(i, i) = b.S.dot(F);
+    for (int j = i; j > 0; --j) {
+      F = bodies_[static_cast<std::size_t>(j)].X.transpose() * F;
+      D(i, j - 1) = D(j - 1, i) = bodies_[static_cast<std::size_t>(j - 1)].S.dot(F);
+    }
+  }
+}
+
+// Recursive Newton-Euler with qdd = 0 (Featherstone Table 5.1), base accelerating at -g.
+void ArticulatedChain::bias_torque(double* h) const {
+  const int n = joints();
+  Vector6d a_parent;
+  a_parent << 0.0, 0.0, 0.0, -gravity_;
+  for (const Body& b : bodies_) {
+    b.a = b.X * a_parent + b.c;
+    b.f = b.I * b.a + cross_force(b.v, b.I * b.v);
+    a_parent = b.a;
+  }
+  tool_a_ = bodies_.back().a;
+  for (int i = n - 1; i >= 0; --i) {
+    const Body& b = bodies_[static_cast<std::size_t>(i)];
+    h[i] = b.S.dot(b.f);
+    if (i > 0) bodies_[static_cast<std::size_t>(i - 1)].f.noalias() += b.X.transpose() * b.f;
+  }
+}
+
+void ArticulatedChain::tool_jacobian(Eigen::MatrixXd& J) const {
+  const int n = joints();
+  J.resize(3, n);
+  for (int i = 0; i < n; ++i) {
+    const Body& b = bodies_[static_cast<std::size_t>(i)];
+    const Eigen::Vector3d a0 = b.R0 * b.axis_c;
+    if (b.prismatic) {
+      J.col(i) = a0;
+    } else {
+      J.col(i) = a0.cross(tool_x_ - (b.p0 + b.R0 * b.point_c));
+    }
+  }
+}
+
+// The tool point's classical acceleration at qdd = 0: the last body's spatial acceleration
+// a = (wd, vd) gives xdd = vd + wd x r + w x (v + w x r) (Featherstone eq. 2.38 for a
+// body-fixed point); bias_torque's base acceleration -g is added back.
+Eigen::Vector3d ArticulatedChain::tool_jacobian_dot_qd() const {
+  const Body& last = bodies_.back();
+  const Eigen::Vector3d w = last.v.head<3>();
+  const Eigen::Vector3d vp = last.v.tail<3>() + w.cross(tool_r_);
+  const Eigen::Vector3d ap = tool_a_.tail<3>() + tool_a_.head<3>().cross(tool_r_) + w.cross(vp);
+  return last.R0 * ap + gravity_;
+}
+
+}  // namespace hic::model

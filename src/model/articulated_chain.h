@@ -1,0 +1,95 @@
+#pragma once
+// The recursive dynamics of a serial chain (model/serial_chain.h) written for speed, with
+// fixed-size 6-D spatial algebra (Featherstone, "Rigid Body Dynamics Algorithms", 2008):
+//
+//   forward_dynamics  qdd = D^-1 (tau - C qd - g - B qd + J^T f)    articulated-body
+//                     algorithm (Table 7.1), O(n), f a force on the arm at the tool point
+//   mass_matrix       D(q)                                           composite rigid body
+//                     (Table 6.2)
+//   bias_torque       C qd + g                                       Newton-Euler, qdd = 0
+//                     (Table 5.1)
+//   tool_jacobian     J = dx/dq (3 x n), tool_jacobian_dot_qd  Jd qd  (base frame)
+//
+// Why: KDL's solvers cost about 51 k instructions per right-hand side of the serial-chain
+// plant (JntToMass, RNE, JntToJac, FK each redo the joint poses, with dynamic-size algebra and
+// an LDLT of D); one forward sweep shared by every quantity and the O(n) forward dynamics
+// do the same work several times cheaper (docs/performance.md, "Serial chain"). KDL stays
+// the reference: tests/model/articulated_chain_test.cpp compares every output with it.
+//
+// Fixed segments are folded into the moving body before them (their inertia merged, their
+// frame a constant offset); fixed segments before the first moving joint only offset the
+// base. The tool point is the chain's tip frame origin (SerialChain appends it as a segment).
+//
+// Stateful: kinematics(q, qd) computes the poses and velocities that every other call uses,
+// so call it first for each state. Work arrays are mutable: an instance is not thread-safe.
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace KDL {
+class Chain;
+}
+
+namespace hic::model {
+
+class ArticulatedChain {
+ public:
+  using Vector6d = Eigen::Matrix<double, 6, 1>;
+  using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
+  // damping: viscous B per moving joint (N m s/rad or N s/m); gravity in the base frame
+  ArticulatedChain(const KDL::Chain& chain, const std::vector<double>& damping,
+                   const Eigen::Vector3d& gravity);
+
+  int joints() const { return static_cast<int>(bodies_.size()); }
+
+  // Forward sweep: every body's pose and spatial velocity at (q, qd), and the tool point.
+  void kinematics(const double* q, const double* qd) const;
+  const Eigen::Vector3d& tool_position() const { return tool_x_; }  // m, base frame
+  const Eigen::Vector3d& tool_velocity() const { return tool_v_; }  // J qd, m/s
+
+  // qdd of D qdd + C qd + g + B qd = tau + J^T f, f (N, base frame) the force applied to
+  // the arm at the tool point. After kinematics(q, qd).
+  void forward_dynamics(const double* tau, const Eigen::Vector3d& f, double* qdd) const;
+
+  // After kinematics(q, qd):
+  void mass_matrix(Eigen::MatrixXd& D) const;      // n x n
+  void bias_torque(double* h) const;               // C qd + g
+  void tool_jacobian(Eigen::MatrixXd& J) const;    // 3 x n
+  Eigen::Vector3d tool_jacobian_dot_qd() const;    // m/s^2 (after bias_torque)
+
+ private:
+  struct Body {
+    // constant: the child's pose in the parent is pre * joint(q) * tip
+    Eigen::Matrix3d pre_R, tip_R;
+    Eigen::Vector3d pre_p, tip_p;
+    Eigen::Vector3d axis;  // joint axis in the pre frame (unit)
+    bool prismatic = false;
+    Eigen::Vector3d axis_c, point_c;  // joint axis and a point on it in the body frame
+    Vector6d S;            // motion subspace in the body frame, constant
+    Matrix6d I;            // spatial inertia in the body frame
+    double damping = 0.0;
+    // per state (kinematics)
+    mutable Eigen::Matrix3d R = Eigen::Matrix3d::Identity();   // orientation in the parent
+    mutable Eigen::Vector3d p = Eigen::Vector3d::Zero();       // origin in the parent
+    mutable Eigen::Matrix3d R0 = Eigen::Matrix3d::Identity();  // orientation in the base
+    mutable Eigen::Vector3d p0 = Eigen::Vector3d::Zero();      // origin in the base
+    mutable Matrix6d X = Matrix6d::Identity();  // motion transform parent -> body
+    mutable Vector6d v = Vector6d::Zero();      // spatial velocity
+    mutable Vector6d c = Vector6d::Zero();      // velocity-product acceleration v x S qd
+    mutable double qd = 0.0;
+    // per call work
+    mutable Matrix6d IA = Matrix6d::Zero();  // articulated (or composite) inertia
+    mutable Vector6d pA = Vector6d::Zero(), U = Vector6d::Zero();
+    mutable Vector6d a = Vector6d::Zero(), f = Vector6d::Zero();
+    mutable double d = 0.0, u = 0.0;
+  };
+  std::vector<Body> bodies_;
+  Eigen::Vector3d gravity_;
+  Eigen::Vector3d tool_r_;  // tool point in the last body's frame
+  mutable Eigen::Vector3d tool_x_, tool_v_;
+  mutable Vector6d tool_a_;  // last body's spatial acceleration of bias_torque
+};
+
+}  // namespace hic::model
