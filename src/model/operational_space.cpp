@@ -41,16 +41,22 @@ InnerLoopResult inner_loop_torque(const SerialChain& chain, const TaskSpace& tas
                                   const PostureSpec& posture, const SingularityGuard& guard,
                                   Eigen::VectorXd& tau) {
   const int n = chain.joints(), m = task.size();
-  Eigen::MatrixXd D, J;
-  Eigen::VectorXd c, g, b;
-  chain.mass_matrix(q, D);
-  chain.coriolis(q, qd, c);
-  chain.gravity_torque(q, g);
+  // D, C qd + g, J and Jd qd from one forward sweep of our recursive dynamics (tested
+  // against KDL's solvers in tests/model/articulated_chain_test.cpp)
+  const ArticulatedChain& dyn = chain.recursive();
+  dyn.kinematics(q.data(), qd.data());
+  Eigen::MatrixXd D, J3, J(m, n);
+  Eigen::VectorXd h(n), b;
+  dyn.mass_matrix(D);
+  dyn.bias_torque(h.data());
   chain.damping_torque(qd, b);
-  task_jacobian(chain, task, q, J);
-  const Eigen::Vector3d jd3 = chain.tool_jacobian_dot_qd(q, qd);
+  dyn.tool_jacobian(J3);
+  const Eigen::Vector3d jd3 = dyn.tool_jacobian_dot_qd();
   Eigen::VectorXd Jdqd(m);
-  for (int i = 0; i < m; ++i) Jdqd(i) = jd3(task.axes[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < m; ++i) {
+    J.row(i) = J3.row(task.axes[static_cast<std::size_t>(i)]);
+    Jdqd(i) = jd3(task.axes[static_cast<std::size_t>(i)]);
+  }
 
   InnerLoopResult out;
   out.manipulability = std::sqrt(std::max(0.0, (J * J.transpose()).determinant()));
@@ -63,7 +69,7 @@ InnerLoopResult inner_loop_torque(const SerialChain& chain, const TaskSpace& tas
   Eigen::MatrixXd JDJ = J * DinvJt;
   JDJ.diagonal().array() += out.damping * out.damping;
   const Eigen::MatrixXd Lambda = JDJ.ldlt().solve(Eigen::MatrixXd::Identity(m, m));
-  const Eigen::VectorXd mu = Lambda * (DinvJt.transpose() * (c + g + b) - Jdqd);
+  const Eigen::VectorXd mu = Lambda * (DinvJt.transpose() * (h + b) - Jdqd);
   tau = J.transpose() * (Lambda * a + mu + F);  // eq. (3) in operational-space form
   if (n > m && (posture.stiffness != 0.0 || posture.damping != 0.0)) {
     const Eigen::VectorXd tau0 = posture.stiffness * (posture.q0 - q) - posture.damping * qd;

@@ -104,13 +104,16 @@ void SerialChainPlant::initial_state(double* y) const {
   std::copy(v0_.data(), v0_.data() + m_, y + 2 * n_ + m_);
 }
 
+// Also leaves the chain's poses and velocities at y for forward_dynamics (derivative).
 void SerialChainPlant::task_state(const double* y, Eigen::VectorXd& x, Eigen::VectorXd& v) const {
-  Work& w = *work_;
-  w.q = Eigen::Map<const Eigen::VectorXd>(y, n_);
-  w.qd = Eigen::Map<const Eigen::VectorXd>(y + n_, n_);
-  x = model::task_position(*chain_, task_, w.q);
-  model::task_jacobian(*chain_, task_, w.q, w.J);
-  v.noalias() = w.J * w.qd;
+  const model::ArticulatedChain& dyn = chain_->recursive();
+  dyn.kinematics(y, y + n_);
+  x.resize(m_);
+  v.resize(m_);
+  for (int i = 0; i < m_; ++i) {
+    x(i) = dyn.tool_position()(task_.axes[static_cast<std::size_t>(i)]);
+    v(i) = dyn.tool_velocity()(task_.axes[static_cast<std::size_t>(i)]);
+  }
 }
 
 Eigen::VectorXd SerialChainPlant::spring_force(const double* y) const {
@@ -148,10 +151,12 @@ Eigen::VectorXd SerialChainPlant::table_contact(const double* y) const {
 
 bool SerialChainPlant::derivative(double, const double* y, double* ydot) const {
   Work& w = *work_;
-  const Eigen::VectorXd F = spring_force(y);  // fills w.q, w.qd, w.J
-  w.tau = u_;
-  w.tau.noalias() -= w.J.transpose() * F;  // D qdd + C qd + g + B qd = u - J^T F
-  chain_->joint_acceleration(w.q, w.qd, w.tau, w.qdd);
+  const Eigen::VectorXd F = spring_force(y);  // the chain's kinematics at y
+  // D qdd + C qd + g + B qd = u - J^T F: the wrist force's reaction -F on the arm at the tool
+  // point, in one articulated-body pass (no D, no J: model/articulated_chain.h)
+  Eigen::Vector3d reaction = Eigen::Vector3d::Zero();
+  for (int i = 0; i < m_; ++i) reaction(task_.axes[static_cast<std::size_t>(i)]) = -F(i);
+  chain_->recursive().forward_dynamics(u_.data(), reaction, w.qdd.data());
   if (!w.qdd.allFinite()) return false;
   Eigen::VectorXd contact = Eigen::VectorXd::Zero(m_);
   const Eigen::Map<const Eigen::VectorXd> p(y + 2 * n_, m_), pd(y + 2 * n_ + m_, m_);
@@ -162,7 +167,7 @@ bool SerialChainPlant::derivative(double, const double* y, double* ydot) const {
     contact(1) = c(1);
   }
   if (table_) contact = table_contact(y);
-  std::copy(w.qd.data(), w.qd.data() + n_, ydot);
+  std::copy(y + n_, y + 2 * n_, ydot);
   std::copy(w.qdd.data(), w.qdd.data() + n_, ydot + n_);
   std::copy(pd.data(), pd.data() + m_, ydot + 2 * n_);
   // m_t pdd = F + F_contact + m_t S gravity
