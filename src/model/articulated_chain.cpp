@@ -62,9 +62,52 @@ Vector6d cross_force(const Vector6d& v, const Vector6d& f) {
   return out;
 }
 
-// Rotation by angle q about the unit axis a (Rodrigues).
+// Motion vector from the parent's frame to the body's, the body at (R, p) in the parent:
+// (R^T w, R^T (v - p x w)) (Featherstone's X, eq. 2.24, applied by blocks).
+Vector6d motion_to_body(const Eigen::Matrix3d& R, const Eigen::Vector3d& p, const Vector6d& m) {
+  Vector6d out;
+  out.head<3>().noalias() = R.transpose() * m.head<3>();
+  out.tail<3>().noalias() = R.transpose() * (m.tail<3>() - p.cross(m.head<3>()));
+  return out;
+}
+
+// Force vector from the body's frame to the parent's: X^T f = (R n + p x R f, R f).
+Vector6d force_to_parent(const Eigen::Matrix3d& R, const Eigen::Vector3d& p, const Vector6d& f) {
+  Vector6d out;
+  out.tail<3>().noalias() = R * f.tail<3>();
+  out.head<3>().noalias() = R * f.head<3>();
+  out.head<3>() += p.cross(out.tail<3>());
+  return out;
+}
+
+// X^T I X, the body's spatial inertia I = [A B; B^T M] in the parent's frame, by 3x3
+// blocks: rotated A' = R A R^T (B', M' alike), then shifted by P = [p]x:
+// [A' - B'P - (B'P)^T - P M' P, B' + P M'; (B' + P M')^T, M'] (about half the work of the
+// two 6x6 products).
+Matrix6d inertia_to_parent(const Eigen::Matrix3d& R, const Eigen::Vector3d& p, const Matrix6d& I) {
+  const Eigen::Matrix3d A = R * I.topLeftCorner<3, 3>() * R.transpose();
+  const Eigen::Matrix3d B = R * I.topRightCorner<3, 3>() * R.transpose();
+  const Eigen::Matrix3d M = R * I.bottomRightCorner<3, 3>() * R.transpose();
+  const Eigen::Matrix3d P = skew(p);
+  const Eigen::Matrix3d BP = B * P;
+  const Eigen::Matrix3d PM = P * M;
+  Matrix6d out;
+  out.topLeftCorner<3, 3>() = A - BP - BP.transpose() - PM * P;
+  out.topRightCorner<3, 3>() = B + PM;
+  out.bottomLeftCorner<3, 3>() = (B + PM).transpose();
+  out.bottomRightCorner<3, 3>() = M;
+  return out;
+}
+
+// Rotation by angle q about the unit axis a (Rodrigues); about z (every joint of the
+// shipped models) written out, since it is a tenth of a right-hand side otherwise.
 Eigen::Matrix3d rotation(const Eigen::Vector3d& a, double q) {
   const double s = std::sin(q), c = std::cos(q);
+  if (a.x() == 0.0 && a.y() == 0.0 && a.z() == 1.0) {
+    Eigen::Matrix3d Rz;
+    Rz << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
+    return Rz;
+  }
   Eigen::Matrix3d R = (1.0 - c) * a * a.transpose();
   R.diagonal().array() += c;
   R += s * skew(a);
@@ -145,15 +188,9 @@ void ArticulatedChain::kinematics(const double* q, const double* qd) const {
     b.R0 = R0 * b.R;
     R0 = b.R0;
     p0 = b.p0;
-    // X = [R^T, 0; -R^T [p]x, R^T]: motion vectors from the parent's frame to the body's
-    const Eigen::Matrix3d Rt = b.R.transpose();
-    b.X.topLeftCorner<3, 3>() = Rt;
-    b.X.topRightCorner<3, 3>().setZero();
-    b.X.bottomLeftCorner<3, 3>() = -Rt * skew(b.p);
-    b.X.bottomRightCorner<3, 3>() = Rt;
     b.qd = qd[i];
     const Vector6d vj = b.S * qd[i];
-    b.v = b.X * v_parent + vj;
+    b.v = motion_to_body(b.R, b.p, v_parent) + vj;
     b.c = cross_motion(b.v, vj);
     v_parent = b.v;
   }
@@ -187,14 +224,14 @@ void ArticulatedChain::forward_dynamics(const double* tau, const Eigen::Vector3d
     const Body& parent = bodies_[static_cast<std::size_t>(i - 1)];
     const Matrix6d Ia = b.IA - b.U * b.U.transpose() / b.d;
     const Vector6d pa = b.pA + Ia * b.c + b.U * (b.u / b.d);
-    parent.IA.noalias() += b.X.transpose() * Ia * b.X;
-    parent.pA.noalias() += b.X.transpose() * pa;
+    parent.IA += inertia_to_parent(b.R, b.p, Ia);
+    parent.pA += force_to_parent(b.R, b.p, pa);
   }
   Vector6d a_parent;
   a_parent << 0.0, 0.0, 0.0, -gravity_;
   for (int i = 0; i < n; ++i) {
     const Body& b = bodies_[static_cast<std::size_t>(i)];
-    const Vector6d a = b.X * a_parent + b.c;
+    const Vector6d a = motion_to_body(b.R, b.p, a_parent) + b.c;
     qdd[i] = (b.u - b.U.dot(a)) / b.d;
     b.a = a + b.S * qdd[i];
     a_parent = b.a;
@@ -208,14 +245,15 @@ void ArticulatedChain::mass_matrix(Eigen::MatrixXd& D) const {
   for (const Body& b : bodies_) b.IA = b.I;
   for (int i = n - 1; i > 0; --i) {
     const Body& b = bodies_[static_cast<std::size_t>(i)];
-    bodies_[static_cast<std::size_t>(i - 1)].IA.noalias() += b.X.transpose() * b.IA * b.X;
+    bodies_[static_cast<std::size_t>(i - 1)].IA += inertia_to_parent(b.R, b.p, b.IA);
   }
   for (int i = 0; i < n; ++i) {
     const Body& b = bodies_[static_cast<std::size_t>(i)];
     Vector6d F = b.IA * b.S;
     D(i, i) = b.S.dot(F);
     for (int j = i; j > 0; --j) {
-      F = bodies_[static_cast<std::size_t>(j)].X.transpose() * F;
+      const Body& child = bodies_[static_cast<std::size_t>(j)];
+      F = force_to_parent(child.R, child.p, F);
       D(i, j - 1) = D(j - 1, i) = bodies_[static_cast<std::size_t>(j - 1)].S.dot(F);
     }
   }
@@ -227,7 +265,7 @@ void ArticulatedChain::bias_torque(double* h) const {
   Vector6d a_parent;
   a_parent << 0.0, 0.0, 0.0, -gravity_;
   for (const Body& b : bodies_) {
-    b.a = b.X * a_parent + b.c;
+    b.a = motion_to_body(b.R, b.p, a_parent) + b.c;
     b.f = b.I * b.a + cross_force(b.v, b.I * b.v);
     a_parent = b.a;
   }
@@ -235,7 +273,7 @@ void ArticulatedChain::bias_torque(double* h) const {
   for (int i = n - 1; i >= 0; --i) {
     const Body& b = bodies_[static_cast<std::size_t>(i)];
     h[i] = b.S.dot(b.f);
-    if (i > 0) bodies_[static_cast<std::size_t>(i - 1)].f.noalias() += b.X.transpose() * b.f;
+    if (i > 0) bodies_[static_cast<std::size_t>(i - 1)].f += force_to_parent(b.R, b.p, b.f);
   }
 }
 

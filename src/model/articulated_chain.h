@@ -75,7 +75,6 @@ class ArticulatedChain {
     mutable Eigen::Vector3d p = Eigen::Vector3d::Zero();       // origin in the parent
     mutable Eigen::Matrix3d R0 = Eigen::Matrix3d::Identity();  // orientation in the base
     mutable Eigen::Vector3d p0 = Eigen::Vector3d::Zero();      // origin in the base
-    mutable Matrix6d X = Matrix6d::Identity();  // motion transform parent -> body
     mutable Vector6d v = Vector6d::Zero();      // spatial velocity
     mutable Vector6d c = Vector6d::Zero();      // velocity-product acceleration v x S qd
     mutable double qd = 0.0;

@@ -75,6 +75,8 @@ SerialChainPlant::SerialChainPlant(const scenario::Scenario& s) : work_(std::mak
   work_->qd.resize(n_);
   work_->qdd.resize(n_);
   work_->tau.resize(n_);
+  work_->x.resize(m_);
+  work_->v.resize(m_);
   std::vector<double> y(static_cast<std::size_t>(state_size()));
   initial_state(y.data());  // throws InputError when x0 is out of reach
   const double* p = y.data() + 2 * n_;
@@ -117,7 +119,8 @@ void SerialChainPlant::task_state(const double* y, Eigen::VectorXd& x, Eigen::Ve
 }
 
 Eigen::VectorXd SerialChainPlant::spring_force(const double* y) const {
-  Eigen::VectorXd x, v;
+  Eigen::VectorXd& x = work_->x;  // sized once: no allocation per call
+  Eigen::VectorXd& v = work_->v;
   task_state(y, x, v);
   const Eigen::Map<const Eigen::VectorXd> p(y + 2 * n_, m_), pd(y + 2 * n_ + m_, m_);
   return tool_.stiffness * (x - p) + tool_.damping * (v - pd);
@@ -158,7 +161,8 @@ bool SerialChainPlant::derivative(double, const double* y, double* ydot) const {
   for (int i = 0; i < m_; ++i) reaction(task_.axes[static_cast<std::size_t>(i)]) = -F(i);
   chain_->recursive().forward_dynamics(u_.data(), reaction, w.qdd.data());
   if (!w.qdd.allFinite()) return false;
-  Eigen::VectorXd contact = Eigen::VectorXd::Zero(m_);
+  using TaskVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1>;  // m <= 3, no heap
+  TaskVector contact = TaskVector::Zero(m_);
   const Eigen::Map<const Eigen::VectorXd> p(y + 2 * n_, m_), pd(y + 2 * n_ + m_, m_);
   if (surface_) {
     const Eigen::Vector2d c =
@@ -171,7 +175,7 @@ bool SerialChainPlant::derivative(double, const double* y, double* ydot) const {
   std::copy(w.qdd.data(), w.qdd.data() + n_, ydot + n_);
   std::copy(pd.data(), pd.data() + m_, ydot + 2 * n_);
   // m_t pdd = F + F_contact + m_t S gravity
-  const Eigen::VectorXd pdd = (F + contact) / tool_.mass + gravity_task_;
+  const TaskVector pdd = (F + contact) / tool_.mass + gravity_task_;
   std::copy(pdd.data(), pdd.data() + m_, ydot + 2 * n_ + m_);
   return true;
 }
@@ -210,9 +214,9 @@ bool SerialChainPlant::on_roots(double, double* y, const int* directions) {
 }
 
 void SerialChainPlant::measure(double, const double* y, Sensors& out) const {
-  Eigen::VectorXd x, v;
-  task_state(y, x, v);
-  const Eigen::VectorXd F = spring_force(y);
+  const Eigen::VectorXd F = spring_force(y);  // leaves x and v in work_
+  const Eigen::VectorXd& x = work_->x;
+  const Eigen::VectorXd& v = work_->v;
   for (int i = 0; i < m_; ++i) {
     out.x[static_cast<std::size_t>(i)] = x(i);
     out.v[static_cast<std::size_t>(i)] = v(i);
