@@ -30,9 +30,8 @@ Eigen::Matrix3d to_eigen(const KDL::Rotation& r) {
   return m;
 }
 
-// Spatial inertia about the frame origin, angular part first:
-// [I_o, [h]x; [h]x^T, m 1], h = m c (Featherstone eq. 2.63).
-Matrix6d spatial_inertia(const KDL::RigidBodyInertia& I) {
+// Rotational inertia about the centre of mass of a KDL body (KDL keeps it about the origin).
+Eigen::Matrix3d inertia_about_com(const KDL::RigidBodyInertia& I) {
   const KDL::RotationalInertia Io = I.getRotationalInertia();  // about the origin
   Eigen::Matrix3d Ir;
   for (int j = 0; j < 3; ++j) {
@@ -40,10 +39,8 @@ Matrix6d spatial_inertia(const KDL::RigidBodyInertia& I) {
     e(j) = 1.0;
     Ir.col(j) = to_eigen(Io * e);
   }
-  const Eigen::Matrix3d h = skew(I.getMass() * to_eigen(I.getCOG()));
-  Matrix6d M;
-  M << Ir, h, h.transpose(), I.getMass() * Eigen::Matrix3d::Identity();
-  return M;
+  const Eigen::Matrix3d C = skew(to_eigen(I.getCOG()));
+  return Ir + I.getMass() * C * C;  // parallel axes: Io = Ic - m [c]x [c]x
 }
 
 // v x m for motion vectors (Featherstone eq. 2.31)
@@ -62,41 +59,17 @@ Vector6d cross_force(const Vector6d& v, const Vector6d& f) {
   return out;
 }
 
-// Motion vector from the parent's frame to the body's, the body at (R, p) in the parent:
-// (R^T w, R^T (v - p x w)) (Featherstone's X, eq. 2.24, applied by blocks).
-Vector6d motion_to_body(const Eigen::Matrix3d& R, const Eigen::Vector3d& p, const Vector6d& m) {
-  Vector6d out;
-  out.head<3>().noalias() = R.transpose() * m.head<3>();
-  out.tail<3>().noalias() = R.transpose() * (m.tail<3>() - p.cross(m.head<3>()));
-  return out;
-}
-
-// Force vector from the body's frame to the parent's: X^T f = (R n + p x R f, R f).
-Vector6d force_to_parent(const Eigen::Matrix3d& R, const Eigen::Vector3d& p, const Vector6d& f) {
-  Vector6d out;
-  out.tail<3>().noalias() = R * f.tail<3>();
-  out.head<3>().noalias() = R * f.head<3>();
-  out.head<3>() += p.cross(out.tail<3>());
-  return out;
-}
-
-// X^T I X, the body's spatial inertia I = [A B; B^T M] in the parent's frame, by 3x3
-// blocks: rotated A' = R A R^T (B', M' alike), then shifted by P = [p]x:
-// [A' - B'P - (B'P)^T - P M' P, B' + P M'; (B' + P M')^T, M'] (about half the work of the
-// two 6x6 products).
-Matrix6d inertia_to_parent(const Eigen::Matrix3d& R, const Eigen::Vector3d& p, const Matrix6d& I) {
-  const Eigen::Matrix3d A = R * I.topLeftCorner<3, 3>() * R.transpose();
-  const Eigen::Matrix3d B = R * I.topRightCorner<3, 3>() * R.transpose();
-  const Eigen::Matrix3d M = R * I.bottomRightCorner<3, 3>() * R.transpose();
-  const Eigen::Matrix3d P = skew(p);
-  const Eigen::Matrix3d BP = B * P;
-  const Eigen::Matrix3d PM = P * M;
-  Matrix6d out;
-  out.topLeftCorner<3, 3>() = A - BP - BP.transpose() - PM * P;
-  out.topRightCorner<3, 3>() = B + PM;
-  out.bottomLeftCorner<3, 3>() = (B + PM).transpose();
-  out.bottomRightCorner<3, 3>() = M;
-  return out;
+// The spatial inertia in the base frame about its origin of a body of mass m with centre of
+// mass c and rotational inertia Ic about it (both in the base frame):
+// [Ic - m [c]x [c]x, m [c]x; -m [c]x, m 1] (Featherstone eq. 2.63).
+Matrix6d spatial_inertia(double m, const Eigen::Vector3d& c, const Eigen::Matrix3d& Ic) {
+  const Eigen::Matrix3d C = skew(c);
+  Matrix6d M;
+  M.topLeftCorner<3, 3>() = Ic - m * C * C;
+  M.topRightCorner<3, 3>() = m * C;
+  M.bottomLeftCorner<3, 3>() = -m * C;
+  M.bottomRightCorner<3, 3>() = m * Eigen::Matrix3d::Identity();
+  return M;
 }
 
 // Rotation by angle q about the unit axis a (Rodrigues); about z (every joint of the
@@ -120,6 +93,7 @@ ArticulatedChain::ArticulatedChain(const KDL::Chain& chain, const std::vector<do
                                    const Eigen::Vector3d& gravity)
     : gravity_(gravity) {
   KDL::Frame acc = KDL::Frame::Identity();  // current frame in the last moving body's (or base)
+  std::vector<KDL::RigidBodyInertia> inertia;  // per body, in its frame
   for (unsigned k = 0; k < chain.getNrOfSegments(); ++k) {
     const KDL::Segment& seg = chain.getSegment(k);
     const KDL::Joint& joint = seg.getJoint();
@@ -127,7 +101,7 @@ ArticulatedChain::ArticulatedChain(const KDL::Chain& chain, const std::vector<do
       acc = acc * seg.pose(0.0);
       if (!bodies_.empty()) {
         // a fixed segment's inertia is carried by the moving body before it
-        bodies_.back().I += spatial_inertia(acc * seg.getInertia());
+        inertia.back() = inertia.back() + acc * seg.getInertia();
       }
       continue;
     }
@@ -144,9 +118,7 @@ ArticulatedChain::ArticulatedChain(const KDL::Chain& chain, const std::vector<do
     b.axis = to_eigen(joint.JointAxis()).normalized();
     b.axis_c = b.tip_R.transpose() * b.axis;
     b.point_c = -b.tip_R.transpose() * b.tip_p;
-    b.S.head<3>() = b.prismatic ? Eigen::Vector3d::Zero() : b.axis_c;
-    b.S.tail<3>() = b.prismatic ? b.axis_c : Eigen::Vector3d(b.point_c.cross(b.axis_c));
-    b.I = spatial_inertia(seg.getInertia());
+    inertia.push_back(seg.getInertia());
     const std::size_t j = bodies_.size();
     b.damping = j < damping.size() ? damping[j] : 0.0;
     // Our pose formula against KDL's own, so that a joint type or a scale/offset this code
@@ -167,6 +139,11 @@ ArticulatedChain::ArticulatedChain(const KDL::Chain& chain, const std::vector<do
     acc = KDL::Frame::Identity();
   }
   if (bodies_.empty()) throw std::logic_error("articulated chain: no moving joint");
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    bodies_[i].mass = inertia[i].getMass();
+    bodies_[i].com = to_eigen(inertia[i].getCOG());
+    bodies_[i].Ic = inertia_about_com(inertia[i]);
+  }
   tool_r_ = to_eigen(acc.p);
 }
 
@@ -176,31 +153,43 @@ void ArticulatedChain::kinematics(const double* q, const double* qd) const {
   Vector6d v_parent = Vector6d::Zero();
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
     const Body& b = bodies_[i];
+    // the body's pose in the parent, then in the base
+    Eigen::Matrix3d R;
+    Eigen::Vector3d p;
     if (b.prismatic) {
-      b.R = b.pre_R * b.tip_R;
-      b.p = b.pre_p + b.pre_R * (b.axis * q[i] + b.tip_p);
+      R.noalias() = b.pre_R * b.tip_R;
+      p = b.pre_p + b.pre_R * (b.axis * q[i] + b.tip_p);
     } else {
       const Eigen::Matrix3d Rj = rotation(b.axis, q[i]);
-      b.R = b.pre_R * (Rj * b.tip_R);
-      b.p = b.pre_p + b.pre_R * (Rj * b.tip_p);
+      R.noalias() = b.pre_R * (Rj * b.tip_R);
+      p = b.pre_p + b.pre_R * (Rj * b.tip_p);
     }
-    b.p0 = p0 + R0 * b.p;
-    b.R0 = R0 * b.R;
+    b.p0 = p0 + R0 * p;
+    b.R0.noalias() = R0 * R;
     R0 = b.R0;
     p0 = b.p0;
+    const Eigen::Vector3d axis = R0 * b.axis_c;
+    if (b.prismatic) {
+      b.S << 0.0, 0.0, 0.0, axis;
+    } else {
+      b.S << axis, (p0 + R0 * b.point_c).cross(axis);
+    }
     b.qd = qd[i];
     const Vector6d vj = b.S * qd[i];
-    b.v = motion_to_body(b.R, b.p, v_parent) + vj;
+    b.v = v_parent + vj;
     b.c = cross_motion(b.v, vj);
     v_parent = b.v;
+    Eigen::Matrix3d Ic;
+    Ic.noalias() = R0 * b.Ic * R0.transpose();
+    b.I = spatial_inertia(b.mass, p0 + R0 * b.com, Ic);
   }
   const Body& last = bodies_.back();
   tool_x_ = last.p0 + last.R0 * tool_r_;
-  tool_v_ = last.R0 * (last.v.tail<3>() + last.v.head<3>().cross(tool_r_));
+  tool_v_ = last.v.tail<3>() + last.v.head<3>().cross(tool_x_);  // v_O + w x x
 }
 
-// Articulated-body algorithm (Featherstone Table 7.1), the base accelerating at -g so that
-// gravity needs no force of its own.
+// Articulated-body algorithm (Featherstone Table 7.1) in the base frame, the base
+// accelerating at -g so that gravity needs no force of its own.
 void ArticulatedChain::forward_dynamics(const double* tau, const Eigen::Vector3d& f,
                                         double* qdd) const {
   const int n = joints();
@@ -209,29 +198,27 @@ void ArticulatedChain::forward_dynamics(const double* tau, const Eigen::Vector3d
     b.pA = cross_force(b.v, b.I * b.v);
   }
   {
-    // the force on the arm at the tool point, as a spatial force in the last body's frame
+    // the force on the arm at the tool point as a spatial force (x x f, f)
     const Body& last = bodies_.back();
-    const Eigen::Vector3d fb = last.R0.transpose() * f;
-    last.pA.head<3>() -= tool_r_.cross(fb);
-    last.pA.tail<3>() -= fb;
+    last.pA.head<3>() -= tool_x_.cross(f);
+    last.pA.tail<3>() -= f;
   }
   for (int i = n - 1; i >= 0; --i) {
     const Body& b = bodies_[static_cast<std::size_t>(i)];
-    b.U = b.IA * b.S;
+    b.U.noalias() = b.IA * b.S;
     b.d = b.S.dot(b.U);
     b.u = tau[i] - b.damping * b.qd - b.S.dot(b.pA);
     if (i == 0) break;
     const Body& parent = bodies_[static_cast<std::size_t>(i - 1)];
-    const Matrix6d Ia = b.IA - b.U * b.U.transpose() / b.d;
-    const Vector6d pa = b.pA + Ia * b.c + b.U * (b.u / b.d);
-    parent.IA += inertia_to_parent(b.R, b.p, Ia);
-    parent.pA += force_to_parent(b.R, b.p, pa);
+    b.IA.noalias() -= b.U * (b.U.transpose() / b.d);  // Ia, what body i passes on
+    parent.IA += b.IA;
+    parent.pA += b.pA + b.IA * b.c + b.U * (b.u / b.d);
   }
   Vector6d a_parent;
   a_parent << 0.0, 0.0, 0.0, -gravity_;
   for (int i = 0; i < n; ++i) {
     const Body& b = bodies_[static_cast<std::size_t>(i)];
-    const Vector6d a = motion_to_body(b.R, b.p, a_parent) + b.c;
+    const Vector6d a = a_parent + b.c;
     qdd[i] = (b.u - b.U.dot(a)) / b.d;
     b.a = a + b.S * qdd[i];
     a_parent = b.a;
@@ -244,17 +231,13 @@ void ArticulatedChain::mass_matrix(Eigen::MatrixXd& D) const {
   D.resize(n, n);
   for (const Body& b : bodies_) b.IA = b.I;
   for (int i = n - 1; i > 0; --i) {
-    const Body& b = bodies_[static_cast<std::size_t>(i)];
-    bodies_[static_cast<std::size_t>(i - 1)].IA += inertia_to_parent(b.R, b.p, b.IA);
+    bodies_[static_cast<std::size_t>(i - 1)].IA += bodies_[static_cast<std::size_t>(i)].IA;
   }
   for (int i = 0; i < n; ++i) {
     const Body& b = bodies_[static_cast<std::size_t>(i)];
-    Vector6d F = b.IA * b.S;
-    D(i, i) = b.S.dot(F);
-    for (int j = i; j > 0; --j) {
-      const Body& child = bodies_[static_cast<std::size_t>(j)];
-      F = force_to_parent(child.R, child.p, F);
-      D(i, j - 1) = D(j - 1, i) = bodies_[static_cast<std::size_t>(j - 1)].S.dot(F);
+    const Vector6d F = b.IA * b.S;
+    for (int j = i; j >= 0; --j) {
+      D(i, j) = D(j, i) = bodies_[static_cast<std::size_t>(j)].S.dot(F);
     }
   }
 }
@@ -265,41 +248,37 @@ void ArticulatedChain::bias_torque(double* h) const {
   Vector6d a_parent;
   a_parent << 0.0, 0.0, 0.0, -gravity_;
   for (const Body& b : bodies_) {
-    b.a = motion_to_body(b.R, b.p, a_parent) + b.c;
+    b.a = a_parent + b.c;
     b.f = b.I * b.a + cross_force(b.v, b.I * b.v);
     a_parent = b.a;
   }
-  tool_a_ = bodies_.back().a;
   for (int i = n - 1; i >= 0; --i) {
     const Body& b = bodies_[static_cast<std::size_t>(i)];
     h[i] = b.S.dot(b.f);
-    if (i > 0) bodies_[static_cast<std::size_t>(i - 1)].f += force_to_parent(b.R, b.p, b.f);
+    if (i > 0) bodies_[static_cast<std::size_t>(i - 1)].f += b.f;
   }
 }
 
+// Column i: the velocity of the tool point for qd_i = 1, S_lin + S_ang x x.
 void ArticulatedChain::tool_jacobian(Eigen::MatrixXd& J) const {
   const int n = joints();
   J.resize(3, n);
   for (int i = 0; i < n; ++i) {
-    const Body& b = bodies_[static_cast<std::size_t>(i)];
-    const Eigen::Vector3d a0 = b.R0 * b.axis_c;
-    if (b.prismatic) {
-      J.col(i) = a0;
-    } else {
-      J.col(i) = a0.cross(tool_x_ - (b.p0 + b.R0 * b.point_c));
-    }
+    const Vector6d& S = bodies_[static_cast<std::size_t>(i)].S;
+    J.col(i) = S.tail<3>() + S.head<3>().cross(tool_x_);
   }
 }
 
 // The tool point's classical acceleration at qdd = 0: the last body's spatial acceleration
-// a = (wd, vd) gives xdd = vd + wd x r + w x (v + w x r) (Featherstone eq. 2.38 for a
+// a = (wd, vd) gives xdd = vd + wd x x + w x (v + w x x) (Featherstone eq. 2.38 for a
 // body-fixed point); bias_torque's base acceleration -g is added back.
 Eigen::Vector3d ArticulatedChain::tool_jacobian_dot_qd() const {
   const Body& last = bodies_.back();
   const Eigen::Vector3d w = last.v.head<3>();
-  const Eigen::Vector3d vp = last.v.tail<3>() + w.cross(tool_r_);
-  const Eigen::Vector3d ap = tool_a_.tail<3>() + tool_a_.head<3>().cross(tool_r_) + w.cross(vp);
-  return last.R0 * ap + gravity_;
+  const Eigen::Vector3d& a_w = last.a.head<3>();
+  const Eigen::Vector3d vp = last.v.tail<3>() + w.cross(tool_x_);
+  const Eigen::Vector3d ap = last.a.tail<3>() + a_w.cross(tool_x_) + w.cross(vp);
+  return ap + gravity_;
 }
 
 }  // namespace hic::model

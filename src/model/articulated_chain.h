@@ -16,6 +16,10 @@
 // do the same work several times cheaper (docs/performance.md, "Serial chain"). KDL stays
 // the reference: tests/model/articulated_chain_test.cpp compares every output with it.
 //
+// Every spatial quantity is expressed in the base frame about its origin (as Pinocchio
+// does): the articulated and composite inertias then add from child to parent without a
+// change of frame, and a body's inertia is carried into the base frame once per state.
+//
 // Fixed segments are folded into the moving body before them (their inertia merged, their
 // frame a constant offset); fixed segments before the first moving joint only offset the
 // base. The tool point is the chain's tip frame origin (SerialChain appends it as a segment).
@@ -65,18 +69,19 @@ class ArticulatedChain {
     Eigen::Matrix3d pre_R, tip_R;
     Eigen::Vector3d pre_p, tip_p;
     Eigen::Vector3d axis;  // joint axis in the pre frame (unit)
-    bool prismatic = false;
     Eigen::Vector3d axis_c, point_c;  // joint axis and a point on it in the body frame
-    Vector6d S;            // motion subspace in the body frame, constant
-    Matrix6d I;            // spatial inertia in the body frame
+    bool prismatic = false;
+    double mass = 0.0;     // kg, with the fixed segments carried
+    Eigen::Vector3d com = Eigen::Vector3d::Zero();  // centre of mass in the body frame
+    Eigen::Matrix3d Ic = Eigen::Matrix3d::Zero();   // about the centre of mass, body frame
     double damping = 0.0;
-    // per state (kinematics)
-    mutable Eigen::Matrix3d R = Eigen::Matrix3d::Identity();   // orientation in the parent
-    mutable Eigen::Vector3d p = Eigen::Vector3d::Zero();       // origin in the parent
+    // per state (kinematics), spatial quantities in the base frame about its origin
     mutable Eigen::Matrix3d R0 = Eigen::Matrix3d::Identity();  // orientation in the base
     mutable Eigen::Vector3d p0 = Eigen::Vector3d::Zero();      // origin in the base
-    mutable Vector6d v = Vector6d::Zero();      // spatial velocity
-    mutable Vector6d c = Vector6d::Zero();      // velocity-product acceleration v x S qd
+    mutable Vector6d S = Vector6d::Zero();  // motion subspace
+    mutable Vector6d v = Vector6d::Zero();  // spatial velocity
+    mutable Vector6d c = Vector6d::Zero();  // velocity-product acceleration v x S qd
+    mutable Matrix6d I = Matrix6d::Zero();  // spatial inertia
     mutable double qd = 0.0;
     // per call work
     mutable Matrix6d IA = Matrix6d::Zero();  // articulated (or composite) inertia
@@ -87,8 +92,7 @@ class ArticulatedChain {
   std::vector<Body> bodies_;
   Eigen::Vector3d gravity_;
   Eigen::Vector3d tool_r_;  // tool point in the last body's frame
-  mutable Eigen::Vector3d tool_x_, tool_v_;
-  mutable Vector6d tool_a_;  // last body's spatial acceleration of bias_torque
+  mutable Eigen::Vector3d tool_x_ = Eigen::Vector3d::Zero(), tool_v_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace hic::model
