@@ -65,22 +65,18 @@ Vector6d cross_force(const Vector6d& v, const Vector6d& f) {
 Matrix6d spatial_inertia(double m, const Eigen::Vector3d& c, const Eigen::Matrix3d& Ic) {
   const Eigen::Matrix3d C = skew(c);
   Matrix6d M;
-  M.topLeftCorner<3, 3>() = Ic - m * C * C;
+  // [c]x [c]x = c c^T - |c|^2 1
+  M.topLeftCorner<3, 3>() = Ic - m * (c * c.transpose());
+  M.topLeftCorner<3, 3>().diagonal().array() += m * c.squaredNorm();
   M.topRightCorner<3, 3>() = m * C;
   M.bottomLeftCorner<3, 3>() = -m * C;
   M.bottomRightCorner<3, 3>() = m * Eigen::Matrix3d::Identity();
   return M;
 }
 
-// Rotation by angle q about the unit axis a (Rodrigues); about z (every joint of the
-// shipped models) written out, since it is a tenth of a right-hand side otherwise.
+// Rotation by angle q about the unit axis a (Rodrigues).
 Eigen::Matrix3d rotation(const Eigen::Vector3d& a, double q) {
   const double s = std::sin(q), c = std::cos(q);
-  if (a.x() == 0.0 && a.y() == 0.0 && a.z() == 1.0) {
-    Eigen::Matrix3d Rz;
-    Rz << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
-    return Rz;
-  }
   Eigen::Matrix3d R = (1.0 - c) * a * a.transpose();
   R.diagonal().array() += c;
   R += s * skew(a);
@@ -116,6 +112,7 @@ ArticulatedChain::ArticulatedChain(const KDL::Chain& chain, const std::vector<do
     b.tip_R = to_eigen(tip.M);
     b.tip_p = to_eigen(tip.p);
     b.axis = to_eigen(joint.JointAxis()).normalized();
+    b.axis_is_z = b.axis.x() == 0.0 && b.axis.y() == 0.0 && b.axis.z() == 1.0;
     b.axis_c = b.tip_R.transpose() * b.axis;
     b.point_c = -b.tip_R.transpose() * b.tip_p;
     inertia.push_back(seg.getInertia());
@@ -153,19 +150,23 @@ void ArticulatedChain::kinematics(const double* q, const double* qd) const {
   Vector6d v_parent = Vector6d::Zero();
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
     const Body& b = bodies_[i];
-    // the body's pose in the parent, then in the base
-    Eigen::Matrix3d R;
-    Eigen::Vector3d p;
+    // the body's pose in the base: R0 pre joint(q) tip
+    Eigen::Matrix3d A;
+    A.noalias() = R0 * b.pre_R;
+    Eigen::Vector3d p = p0 + R0 * b.pre_p;
     if (b.prismatic) {
-      R.noalias() = b.pre_R * b.tip_R;
-      p = b.pre_p + b.pre_R * (b.axis * q[i] + b.tip_p);
+      p += A * (b.axis * q[i]);
+    } else if (b.axis_is_z) {
+      // A Rz(q): only the first two columns mix
+      const double s = std::sin(q[i]), c = std::cos(q[i]);
+      const Eigen::Vector3d a0 = A.col(0);
+      A.col(0) = c * a0 + s * A.col(1);
+      A.col(1) = c * A.col(1) - s * a0;
     } else {
-      const Eigen::Matrix3d Rj = rotation(b.axis, q[i]);
-      R.noalias() = b.pre_R * (Rj * b.tip_R);
-      p = b.pre_p + b.pre_R * (Rj * b.tip_p);
+      A = A * rotation(b.axis, q[i]);
     }
-    b.p0 = p0 + R0 * p;
-    b.R0.noalias() = R0 * R;
+    b.p0 = p + A * b.tip_p;
+    b.R0.noalias() = A * b.tip_R;
     R0 = b.R0;
     p0 = b.p0;
     const Eigen::Vector3d axis = R0 * b.axis_c;

@@ -71,6 +71,7 @@ class ArticulatedChain {
     Eigen::Vector3d axis;  // joint axis in the pre frame (unit)
     Eigen::Vector3d axis_c, point_c;  // joint axis and a point on it in the body frame
     bool prismatic = false;
+    bool axis_is_z = false;  // every joint of the shipped models: written out in kinematics
     double mass = 0.0;     // kg, with the fixed segments carried
     Eigen::Vector3d com = Eigen::Vector3d::Zero();  // centre of mass in the body frame
     Eigen::Matrix3d Ic = Eigen::Matrix3d::Zero();   // about the centre of mass, body frame
