@@ -25,6 +25,10 @@ scenario::Signal read_signal(const JsonReader& reader, const nlohmann::json& val
 scenario::Guard read_guard(const JsonReader& reader, const nlohmann::json& value,
                            const std::string& pointer, const std::vector<std::string>& names);
 
+// A serial_chain plant's "joint_stops" object, one entry per joint in each list.
+scenario::JointStopsSpec read_joint_stops(const JsonReader& reader, const nlohmann::json& value,
+                                          const std::string& pointer, std::size_t joints);
+
 // Fills scenario.plant and sizes scenario.initial_x / initial_v to the number of axes.
 void read_plant(const JsonReader& reader, const nlohmann::json& value, const std::string& pointer,
                 scenario::Scenario& scenario);

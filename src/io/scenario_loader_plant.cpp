@@ -258,6 +258,10 @@ SerialChainPlant read_serial_chain(const JsonObject& object, const Scenario& sce
     }
     plant.torque_limit = values;
   }
+  if (object.has("joint_stops")) {
+    plant.joint_stops =
+        read_joint_stops(reader, object.require("joint_stops"), object.pointer("joint_stops"), n);
+  }
   return plant;
 }
 
@@ -289,7 +293,7 @@ void read_plant(const JsonReader& reader, const nlohmann::json& value, const std
     const JsonObject object(reader, value, pointer,
                             {"type", "urdf", "base", "tip", "task", "gravity", "tool_offset",
                              "controller_mass_scale", "posture", "singularity", "tool", "surface",
-                             "table", "torque_limit"},
+                             "table", "torque_limit", "joint_stops"},
                             "a serial_chain plant");
     SerialChainPlant chain = read_serial_chain(object, scenario);
     axes = chain.task_axes.size();

@@ -30,6 +30,17 @@ Eigen::Vector2d pd_of(const double* y) {
   return {y[6], y[7]};
 }
 
+// The arm's stops (docs/arm-model.md, "Joint limits"): the default stiffness per joint type,
+// c = 2 sqrt(k m) critically damping each with the joint's largest inertia inside the limits
+// (joint 1: I1 + m2 q2_max^2; joint 2: m2).
+std::vector<JointStop> arm_stops(const scenario::Limits2& limits, const model::ArmParameters& arm) {
+  const double reach = std::max(std::abs(limits.low[1]), std::abs(limits.high[1]));
+  const double k1 = kRevoluteStopStiffness, k2 = kPrismaticStopStiffness;
+  const double c1 = 2.0 * std::sqrt(k1 * (arm.I1 + arm.m2 * reach * reach));
+  const double c2 = 2.0 * std::sqrt(k2 * arm.m2);
+  return {{0, limits.low[0], limits.high[0], k1, c1}, {1, limits.low[1], limits.high[1], k2, c2}};
+}
+
 }  // namespace
 
 ArmPlant::ArmPlant(const scenario::Scenario& s) {
@@ -51,8 +62,8 @@ ArmPlant::ArmPlant(const scenario::Scenario& s) {
   if (surface_)
     mode_ = model::initial_mode(*surface_, p_of(y.data()), pd_of(y.data()), tip_load(y.data()));
   if (arm.joint_limits) {
-    stops_.emplace(*arm.joint_limits, arm_);
-    stops_->initialise(q_of(y.data()));
+    stops_.emplace(arm_stops(*arm.joint_limits, arm_));
+    stops_->initialise(y.data(), y.data() + 2);  // y: q1, q2, q1d, q2d, ...
   }
 }
 
@@ -85,7 +96,7 @@ bool ArmPlant::derivative(double, const double* y, double* ydot) const {
   const Eigen::Vector2d F = spring_force(y);
   // M qdd = u - C - G - J^T F + tau_stops
   Eigen::Vector2d tau = u_ - model::jacobian(q).transpose() * F;
-  if (stops_) tau += stops_->torque(q, qd);
+  if (stops_) stops_->add_torque(q.data(), qd.data(), tau.data());
   const Eigen::Vector2d qdd = model::joint_acceleration(arm_, q, qd, tau);
   Eigen::Vector2d contact = Eigen::Vector2d::Zero();
   if (surface_) contact = model::contact_force(*surface_, mode_, p_of(y), pd_of(y));
@@ -98,18 +109,18 @@ bool ArmPlant::derivative(double, const double* y, double* ydot) const {
 
 // Root functions: the surface's of the current contact mode, then the joint stops'.
 int ArmPlant::root_count() const {
-  return surface_roots() + (stops_ ? JointStops::kRootCount : 0);
+  return surface_roots() + (stops_ ? stops_->root_count() : 0);
 }
 
 void ArmPlant::roots(double, const double* y, double* g) const {
   if (surface_) model::root_functions(*surface_, mode_, p_of(y), pd_of(y), g);
-  if (stops_) stops_->roots(q_of(y), qd_of(y), g + surface_roots());
+  if (stops_) stops_->roots(y, y + 2, g + surface_roots());  // y: q1, q2, q1d, q2d, ...
 }
 
 bool ArmPlant::on_roots(double, double* y, const int* directions) {
   bool changed = false;
   const int n_surface = surface_roots();
-  if (stops_) changed = stops_->on_roots(directions + n_surface);
+  if (stops_) changed = stops_->on_roots(y, y + 2, directions + n_surface);
   if (!surface_) return changed;
   const model::ContactMode next =
       model::next_mode(*surface_, mode_, p_of(y), pd_of(y), directions, tip_load(y));
@@ -191,7 +202,7 @@ std::vector<std::string> ArmPlant::extra_columns() const {
 
 void ArmPlant::extra_values(double, const double* y, double* out) const {
   // limits: the joint stops' engaged_mask(), plus 16 when the torque limit clipped u.
-  const int limits = (stops_ ? stops_->engaged_mask() : 0) + (saturated_now_ ? 16 : 0);
+  const long limits = (stops_ ? stops_->engaged_mask() : 0) + (saturated_now_ ? 16 : 0);
   const double values[8] = {y[0],
                             y[1],
                             u_[0],

@@ -1,69 +1,96 @@
 #include "plants/joint_stops.h"
 
 #include <algorithm>
-#include <cmath>
+#include <utility>
 
 namespace hic::sim {
 
-JointStops::JointStops(const scenario::Limits2& limits, const model::ArmParameters& arm)
-    : limit_{limits.low[0], limits.high[0], limits.low[1], limits.high[1]}, k_{1e4, 1e5} {
-  // c = 2 sqrt(k m): the largest joint-1 inertia is I1 + m2 q2_max^2.
-  const double reach = std::max(std::abs(limits.low[1]), std::abs(limits.high[1]));
-  c_[0] = 2.0 * std::sqrt(k_[0] * (arm.I1 + arm.m2 * reach * reach));
-  c_[1] = 2.0 * std::sqrt(k_[1] * arm.m2);
+JointStops::JointStops(std::vector<JointStop> stops)
+    : stops_(std::move(stops)), state_(2 * stops_.size(), Free) {}
+
+// How far joint `side / 2` is beyond that side's limit (negative inside the range), rad or m.
+double JointStops::depth(int side, const double* q) const {
+  const JointStop& stop = stops_[static_cast<std::size_t>(side / 2)];
+  return side % 2 == 0 ? stop.low - q[stop.joint] : q[stop.joint] - stop.high;
 }
 
-void JointStops::initialise(const Eigen::Vector2d& q) {
-  for (int j = 0; j < 2; ++j) {
-    engaged_[2 * j] = q[j] < limit_[2 * j];
-    engaged_[2 * j + 1] = q[j] > limit_[2 * j + 1];
+// p = k d + c dd/dt, positive while the stop pushes back into the range.
+double JointStops::push(int side, const double* q, const double* qd) const {
+  const JointStop& stop = stops_[static_cast<std::size_t>(side / 2)];
+  const double rate = side % 2 == 0 ? -qd[stop.joint] : qd[stop.joint];
+  return stop.stiffness * depth(side, q) + stop.damping * rate;
+}
+
+// The state a side is in at (q, qd) when nothing else is known (the start, an event).
+JointStops::State JointStops::state_at(int side, const double* q, const double* qd) const {
+  if (depth(side, q) <= 0.0) return Free;
+  return push(side, q, qd) > 0.0 ? Engaged : Released;
+}
+
+void JointStops::initialise(const double* q, const double* qd) {
+  for (int side = 0; side < root_count(); ++side) {
+    state_[static_cast<std::size_t>(side)] = state_at(side, q, qd);
   }
 }
 
-// The stop's push on joint `side / 2`, positive while it pushes back into the range.
-double JointStops::push(int side, const Eigen::Vector2d& q, const Eigen::Vector2d& qd) const {
-  const int j = side / 2;
-  const double into = side % 2 == 0 ? limit_[side] - q[j] : q[j] - limit_[side];
-  const double speed = side % 2 == 0 ? -qd[j] : qd[j];
-  return k_[j] * into + c_[j] * speed;
-}
-
-void JointStops::roots(const Eigen::Vector2d& q, const Eigen::Vector2d& qd, double* g) const {
-  for (int side = 0; side < 4; ++side) {
-    const int j = side / 2;
-    if (engaged_[side]) {
-      g[side] = push(side, q, qd);
-    } else {
-      g[side] = side % 2 == 0 ? q[j] - limit_[side] : limit_[side] - q[j];
+void JointStops::roots(const double* q, const double* qd, double* g) const {
+  for (int side = 0; side < root_count(); ++side) {
+    switch (state_[static_cast<std::size_t>(side)]) {
+      case Free:
+        g[side] = -depth(side, q);
+        break;
+      case Engaged:
+        g[side] = push(side, q, qd);
+        break;
+      case Released:
+        g[side] = std::min(depth(side, q), -push(side, q, qd));
+        break;
     }
   }
 }
 
-bool JointStops::on_roots(const int* directions) {
+bool JointStops::on_roots(const double* q, const double* qd, const int* directions) {
   bool changed = false;
-  for (int side = 0; side < 4; ++side) {
+  for (int side = 0; side < root_count(); ++side) {
     if (directions[side] >= 0) continue;  // only falling crossings end a state
-    engaged_[side] = !engaged_[side];
+    State& state = state_[static_cast<std::size_t>(side)];
+    switch (state) {
+      case Free:
+        state = Engaged;
+        break;  // at the limit, moving out: the stop takes over
+      case Engaged:
+        state = depth(side, q) > 0.0 ? Released : Free;
+        break;
+      case Released:  // whichever of d and -p reached 0
+        state = depth(side, q) <= -push(side, q, qd) ? Free : Engaged;
+        break;
+    }
     changed = true;
   }
   return changed;
 }
 
-Eigen::Vector2d JointStops::torque(const Eigen::Vector2d& q, const Eigen::Vector2d& qd) const {
-  Eigen::Vector2d tau = Eigen::Vector2d::Zero();
-  for (int side = 0; side < 4; ++side) {
-    if (!engaged_[side]) continue;
-    // Clamped at 0: the stop never pulls, also while CVODE locates its release.
+void JointStops::add_torque(const double* q, const double* qd, double* tau) const {
+  for (int side = 0; side < root_count(); ++side) {
+    if (state_[static_cast<std::size_t>(side)] != Engaged) continue;
+    // Clamped at 0: the stop never pulls, also while the integrator locates its release.
     const double p = std::max(0.0, push(side, q, qd));
-    tau[side / 2] += side % 2 == 0 ? p : -p;
+    tau[stops_[static_cast<std::size_t>(side / 2)].joint] += side % 2 == 0 ? p : -p;
   }
-  return tau;
 }
 
-int JointStops::engaged_mask() const {
-  int mask = 0;
-  for (int side = 0; side < 4; ++side) mask |= engaged_[side] ? 1 << side : 0;
+long JointStops::engaged_mask() const {
+  long mask = 0;
+  for (int side = 0; side < root_count(); ++side) {
+    if (state_[static_cast<std::size_t>(side)] != Engaged) continue;
+    const int joint = stops_[static_cast<std::size_t>(side / 2)].joint;
+    mask |= 1L << (2 * joint + side % 2);
+  }
   return mask;
+}
+
+bool JointStops::any_engaged() const {
+  return std::any_of(state_.begin(), state_.end(), [](State s) { return s == Engaged; });
 }
 
 }  // namespace hic::sim

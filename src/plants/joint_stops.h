@@ -1,36 +1,61 @@
 #pragma once
-// Joint limits as stiff one-sided stops (docs/arm-model.md, "Joint limits"): beyond a limit
-// a spring-damper pushes the joint back, tau = k (limit - q) - c qd, never pulling. Engaging
-// and releasing a stop are events found by CVODE's root finding, like contact:
-//   free side:  g = q - low  (or high - q), falling through 0 engages the stop;
-//   engaged:    g = the stop's push,        falling through 0 releases it.
-// k: 1e4 N m/rad (joint 1) and 1e5 N/m (joint 2); c critically damps the stop with the
-// joint's largest inertia within the limits.
-#include <Eigen/Core>
-
-#include "model/revolute_prismatic_arm.h"
-#include "scenario/scenario.h"
+// Joint limits as stiff one-sided stops (docs/arm-model.md "Joint limits", docs/serial-chain.md
+// "Joint stops"), for any number of revolute or prismatic joints. Beyond a limit a
+// spring-damper pushes the joint back, with its depth d beyond the limit (d = low - q or
+// q - high) and its push
+//   p = k d + c dd/dt,   tau = +p (low stop) or -p (high stop), only while p > 0,
+// so the stop never pulls. Each side of a stop is in one of three states, and its root
+// function is positive while the state holds and falls through 0 at the event that ends it
+// (the integrator locates it, like contact):
+//   free (inside the range):   g = -d      falls through 0: the joint reaches the limit, engage;
+//   engaged (pushing):         g = p       falls through 0: the joint leaves the stop, release;
+//   released beyond the limit: g = min(d, -p)   (a bounce lets go before the joint is back
+//                              inside): d reaching 0 frees it, p rising to 0 engages it again.
+#include <vector>
 
 namespace hic::sim {
 
+// The default stop stiffness, the one place for it (the arm and the serial chain use it;
+// a serial_chain scenario may override it per joint).
+inline constexpr double kRevoluteStopStiffness = 1e4;   // N m/rad
+inline constexpr double kPrismaticStopStiffness = 1e5;  // N/m
+
+// One limited joint.
+struct JointStop {
+  int joint = 0;           // index of the joint in q
+  double low = 0.0;        // rad or m
+  double high = 0.0;       // rad or m, > low
+  double stiffness = 0.0;  // N m/rad or N/m, > 0
+  double damping = 0.0;    // N m s/rad or N s/m, >= 0
+};
+
 class JointStops {
  public:
-  static constexpr int kRootCount = 4;  // per joint: the low side, then the high side
+  explicit JointStops(std::vector<JointStop> stops);
 
-  JointStops(const scenario::Limits2& limits, const model::ArmParameters& arm);
-  void initialise(const Eigen::Vector2d& q);  // a joint outside its range starts engaged
-  void roots(const Eigen::Vector2d& q, const Eigen::Vector2d& qd, double* g) const;
-  bool on_roots(const int* directions);  // true when a stop engaged or released
-  Eigen::Vector2d torque(const Eigen::Vector2d& q, const Eigen::Vector2d& qd) const;  // N m, N
-  // Bit 2j: joint j+1 on its low stop; bit 2j+1: on its high stop.
-  int engaged_mask() const;
+  int root_count() const { return 2 * static_cast<int>(stops_.size()); }
+  const std::vector<JointStop>& stops() const { return stops_; }
+  // The states at the initial state: a joint beyond a limit starts engaged (released when
+  // its push is not positive).
+  void initialise(const double* q, const double* qd);
+  // Two roots per stop in the order of `stops`: its low side, then its high side.
+  void roots(const double* q, const double* qd, double* g) const;
+  // At a located root: true when a stop side changed state (the integrator restarts).
+  bool on_roots(const double* q, const double* qd, const int* directions);
+  // tau[j] += the stop torque on joint j (N m or N), for every limited joint j.
+  void add_torque(const double* q, const double* qd, double* tau) const;
+  // Bit 2j: joint j+1 (q index j) pushed by its low stop; bit 2j+1: by its high stop.
+  long engaged_mask() const;
+  bool any_engaged() const;
 
  private:
-  double push(int side, const Eigen::Vector2d& q, const Eigen::Vector2d& qd) const;
+  enum State : char { Free, Engaged, Released };
+  double depth(int side, const double* q) const;
+  double push(int side, const double* q, const double* qd) const;
+  State state_at(int side, const double* q, const double* qd) const;
 
-  double limit_[4];     // q1 low, q1 high, q2 low, q2 high (rad, m)
-  double k_[2], c_[2];  // stop stiffness and damping per joint
-  bool engaged_[4] = {false, false, false, false};
+  std::vector<JointStop> stops_;
+  std::vector<State> state_;  // per side: 2 s low, 2 s + 1 high
 };
 
 }  // namespace hic::sim

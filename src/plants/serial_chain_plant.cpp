@@ -8,6 +8,7 @@
 #include <kdl/segment.hpp>
 
 #include "common/error.h"
+#include "plants/chain_joint_stops.h"
 
 namespace hic::sim {
 
@@ -82,6 +83,12 @@ SerialChainPlant::SerialChainPlant(const scenario::Scenario& s) : work_(std::mak
     mode_ = model::initial_mode(*surface_, {p[0], p[1]}, {p[2], p[3]}, tip_load(y.data()));
   }
   if (table_) on_table_ = table_force(y.data()) > 0.0;
+  const Eigen::VectorXd q0 = Eigen::Map<const Eigen::VectorXd>(y.data(), n_);
+  std::vector<JointStop> stops = chain_joint_stops(*chain_, spec.joint_stops, q0);
+  if (!stops.empty()) {
+    stops_.emplace(std::move(stops));
+    stops_->initialise(y.data(), y.data() + n_);
+  }
 }
 
 SerialChainPlant::~SerialChainPlant() = default;
@@ -151,6 +158,7 @@ bool SerialChainPlant::derivative(double, const double* y, double* ydot) const {
   const Eigen::VectorXd F = spring_force(y);  // fills w.q, w.qd, w.J
   w.tau = u_;
   w.tau.noalias() -= w.J.transpose() * F;  // D qdd + C qd + g + B qd = u - J^T F
+  if (stops_) stops_->add_torque(w.q.data(), w.qd.data(), w.tau.data());  // + tau_stops
   chain_->joint_acceleration(w.q, w.qd, w.tau, w.qdd);
   if (!w.qdd.allFinite()) return false;
   Eigen::VectorXd contact = Eigen::VectorXd::Zero(m_);
@@ -171,10 +179,11 @@ bool SerialChainPlant::derivative(double, const double* y, double* ydot) const {
   return true;
 }
 
-// Root functions: the surface's of its current mode, or the table's one. All fall through 0
-// at the event: free, the gap to the table plane; in contact, the table's normal push.
+// Root functions: the surface's of its current mode, or the table's one, then the joint
+// stops'. All fall through 0 at the event: free, the gap to the table plane; in contact, the
+// table's normal push.
 int SerialChainPlant::root_count() const {
-  return surface_roots() + (table_ ? 1 : 0);
+  return surface_roots() + (table_ ? 1 : 0) + (stops_ ? stops_->root_count() : 0);
 }
 
 void SerialChainPlant::roots(double, const double* y, double* g) const {
@@ -187,10 +196,11 @@ void SerialChainPlant::roots(double, const double* y, double* g) const {
     const double gap = (pv - vec3(table_->point)).dot(vec3(table_->normal));
     g[surface_roots()] = on_table_ ? table_force(y) : gap;
   }
+  if (stops_) stops_->roots(y, y + n_, g + stop_roots_at());
 }
 
 bool SerialChainPlant::on_roots(double, double* y, const int* directions) {
-  bool changed = false;
+  bool changed = stops_ && stops_->on_roots(y, y + n_, directions + stop_roots_at());
   if (table_ && directions[surface_roots()] != 0) {
     on_table_ = !on_table_;
     changed = true;
@@ -228,13 +238,7 @@ void SerialChainPlant::actuate(double, const double* y, const double* a, const S
     largest_damping_ = std::max(largest_damping_, r.damping);
   }
   smallest_manipulability_ = std::min(smallest_manipulability_, r.manipulability);
-  for (int j = 0; j < n_; ++j) {
-    const auto& joint = joints_[static_cast<std::size_t>(j)];
-    if (joint.limited && (q(j) < joint.lower || q(j) > joint.upper)) {
-      ++out_of_range_samples_;
-      break;
-    }
-  }
+  if (stops_ && stops_->any_engaged()) ++stop_samples_;
   hold(u);
 }
 
@@ -270,7 +274,10 @@ void SerialChainPlant::extra_values(double, const double* y, double* out) const 
   if (surface_) contact = static_cast<double>(mode_.face);
   if (table_) contact = on_table_ ? 1.0 : 0.0;
   out[2 * n_ + m_] = contact;
-  out[2 * n_ + m_ + 1] = saturated_now_ ? 16.0 : 0.0;  // as the arm: 16 = torque limit clipped u
+  // limits: bits 2j, 2j+1 joint j+1 on its low, high stop; bit 2n the torque limit clipped u
+  // (16 for two joints, as the arm's column)
+  const long mask = (stops_ ? stops_->engaged_mask() : 0) + (saturated_now_ ? 1L << (2 * n_) : 0);
+  out[2 * n_ + m_ + 1] = static_cast<double>(mask);
 }
 
 void SerialChainPlant::extra_symbols(const double* y, double* q) const {
@@ -305,9 +312,8 @@ std::vector<std::string> SerialChainPlant::warnings() const {
                   std::to_string(largest_damping_) + ", smallest manipulability " +
                   std::to_string(smallest_manipulability_));
   }
-  if (out_of_range_samples_ > 0) {
-    out.push_back("a joint outside its URDF limits in " + std::to_string(out_of_range_samples_) +
-                  " samples (the serial chain has no joint stops)");
+  if (stop_samples_ > 0) {
+    out.push_back("a joint on its limit stop in " + std::to_string(stop_samples_) + " samples");
   }
   return out;
 }

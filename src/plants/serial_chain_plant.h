@@ -21,6 +21,7 @@
 #include "model/serial_chain.h"
 #include "model/surface_with_hole.h"
 #include "plants/controlled_plant.h"
+#include "plants/joint_stops.h"
 #include "scenario/scenario.h"
 
 namespace hic::sim {
@@ -78,8 +79,11 @@ class SerialChainPlant final : public ControlledPlant {
   long damped_samples_ = 0;
   double largest_damping_ = 0.0;
   double smallest_manipulability_ = 1e300;
-  long out_of_range_samples_ = 0;
+  std::optional<JointStops> stops_;  // URDF limits as stops (plants/chain_joint_stops.h)
+  long stop_samples_ = 0;            // samples with a joint on a stop
   int surface_roots() const { return surface_ ? model::root_count(mode_) : 0; }
+  // The stops' roots come last, after the contact roots.
+  int stop_roots_at() const { return root_count() - (stops_ ? stops_->root_count() : 0); }
 };
 
 }  // namespace hic::sim

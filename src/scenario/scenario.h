@@ -12,6 +12,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -198,6 +199,17 @@ struct TableSpec {
   std::string pointer;
 };
 
+// Overrides of the serial chain's joint stops (docs/serial-chain.md, "Joint stops"); each
+// list has one entry per moving joint. Absent: the URDF's <limit lower upper> of revolute and
+// prismatic joints, the default stiffness of plants/joint_stops.h, critical damping.
+struct JointStopsSpec {
+  std::optional<std::vector<double>> stiffness;  // N m/rad | N/m, > 0
+  std::optional<std::vector<double>> damping;    // N m s/rad | N s/m, >= 0
+  // [low, high] rad|m, or none (no stop on that joint); replaces the URDF's limits
+  std::optional<std::vector<std::optional<std::pair<double, double>>>> limits;
+  std::string pointer;
+};
+
 struct SerialChainPlant {
   std::string urdf;                      // the file, resolved against the scenario's folder
   std::string base;                      // link names
@@ -216,6 +228,7 @@ struct SerialChainPlant {
   std::optional<SurfaceSpec> surface;  // two-axis tasks: the surface with a hole (task plane)
   std::optional<TableSpec> table;      // three-axis tasks: a half-space
   std::optional<std::vector<double>> torque_limit;  // per joint; default: the URDF's efforts
+  JointStopsSpec joint_stops;                       // overrides of the URDF's joint stops
   std::string pointer;
   int joints() const { return static_cast<int>(joint_names.size()); }
 };

@@ -9,6 +9,8 @@ hic_add_gtest(NAME test_sim
     test_duality_steady_state.cpp
     test_guards_outcomes.cpp
     test_joint_stops.cpp
+    test_joint_stop_closed_form.cpp
+    test_chain_joint_stops.cpp
     test_notch.cpp
     test_peg_in_hole.cpp
     test_port_closed_forms.cpp

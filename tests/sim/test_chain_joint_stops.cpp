@@ -1,0 +1,100 @@
+// Joint stops on the serial_chain plant (plants/chain_joint_stops.h): the RP arm read from
+// models/rp_arm.urdf with the hand-derived arm's stops (same limits, stiffness and damping)
+// follows the revolute_prismatic plant's run into and out of a prismatic stop; a revolute
+// joint held on its stop balances the held torque with the stop spring, k (q - high) = u; the
+// trace's `limits` column and the summary say so; continuous joints have no stop.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "arm_test_scenarios.h"
+#include "plants/joint_stops.h"
+
+namespace hic::sim::test {
+namespace {
+
+// arm_scenario's arm (I1 = 2 kg m^2, m2 = 5 kg, no gravity) as the serial chain of
+// models/rp_arm.urdf, with the torque limits lifted (the URDF's efforts would clip u2) and the
+// posture q0 = (0, 0.5) the inverse kinematics starts from.
+json as_chain(json doc) {
+  doc["plant"] = {{"type", "serial_chain"},
+                  {"urdf", std::string(HIC_SOURCE_DIR) + "/models/rp_arm.urdf"},
+                  {"base", "base"},
+                  {"tip", "link2"},
+                  {"task", "xy"},
+                  {"gravity", {0.0, 0.0, 0.0}},
+                  {"posture", {{"q", {0.0, 0.5}}}},
+                  {"torque_limit", {1e6, 1e6}},
+                  {"tool", doc["plant"]["tool"]}};
+  return doc;
+}
+
+// The command of tests/sim/test_joint_stops.cpp: the wrist along +x1 at 0.1 m/s for 1.5 s from
+// (0.5, 0), then back, past a prismatic stop at 0.55 m.
+json prismatic_command() {
+  return arm_scenario(0.0, false, {{"x", "0.5 + 0.1*min(ts, 1.5) - 0.1*max(ts - 1.5, 0)"}},
+                      {0.5, 0.0}, {0.0, 0.0}, 3.0);
+}
+
+TEST(ChainJointStops, ThePrismaticStopOfTheUrdfArmMatchesTheHandDerivedArms) {
+  json arm = prismatic_command();
+  arm["plant"]["joint_limits"] = {{"q1", {-1.0, 1.0}}, {"q2", {0.2, 0.55}}};
+  // The arm's damping (docs/arm-model.md): critical for I1 + m2 q2_max^2 and for m2.
+  const double c1 = 2.0 * std::sqrt(kRevoluteStopStiffness * (2.0 + 5.0 * 0.55 * 0.55));
+  const double c2 = 2.0 * std::sqrt(kPrismaticStopStiffness * 5.0);
+  json chain = as_chain(prismatic_command());
+  chain["plant"]["joint_stops"] = {{"limits", {{-1.0, 1.0}, {0.2, 0.55}}}, {"damping", {c1, c2}}};
+  const SimRun a = run_json(arm), c = run_json(chain);
+  ASSERT_TRUE(a.summary.outcome.ok()) << a.summary.outcome.message;
+  ASSERT_TRUE(c.summary.outcome.ok()) << c.summary.outcome.message;
+  const auto qa = a.trace->series("q2"), qc = c.trace->series("q2");
+  const auto la = a.trace->series("limits"), lc = c.trace->series("limits");
+  ASSERT_EQ(qa.size(), qc.size());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < qa.size(); ++i) worst = std::max(worst, std::abs(qa[i] - qc[i]));
+  // Same model to 1e-12 (tests/model); both runs at rtol 1e-10, events located alike.
+  EXPECT_LT(worst, 1e-7);
+  EXPECT_EQ(la, lc);
+  EXPECT_GT(*std::max_element(qc.begin(), qc.end()), 0.55 + 1e-3);  // it did reach the stop
+  EXPECT_EQ(static_cast<int>(lc[row_at(1.0, 1000.0)]), 8);          // bit 3: joint 2, high stop
+  EXPECT_EQ(static_cast<int>(lc[row_at(2.9, 1000.0)]), 0);          // released
+  EXPECT_GE(c.summary.solver.root_returns, 2);
+  const auto& w = c.summary.warnings;
+  EXPECT_TRUE(std::any_of(w.begin(), w.end(), [](const std::string& s) {
+    return s.find("limit stop") != std::string::npos;
+  }));
+}
+
+// The wrist is commanded up along x2 from (0.5, 0) to (0.5, 0.3) in 2 s and held there; q1
+// would reach atan(0.6) = 0.54 rad but its stop is at 0.3 rad (no gravity). Held on the stop
+// at rest with the tool at rest (spring force 0), the joint's balance is k (q1 - high) = u1.
+TEST(ChainJointStops, ARevoluteJointHeldOnItsStopBalancesTheTorqueWithTheStopSpring) {
+  json doc = as_chain(arm_scenario(0.0, false, {{"x", 0.5}}, {0.5, 0.0}, {0.0, 0.0}, 3.0));
+  doc["stages"][0]["axes"][1]["command"] = {{"x", "0.15*min(ts, 2)"}};
+  doc["plant"]["joint_stops"] = {{"limits", {{-1.0, 0.3}, nullptr}}};
+  const SimRun r = run_json(doc);
+  ASSERT_TRUE(r.summary.outcome.ok()) << r.summary.outcome.message;
+  const std::size_t end = r.trace->rows() - 1;
+  const double q1 = r.trace->at(end, "q1"), u1 = r.trace->at(end, "u1");
+  ASSERT_GT(u1, 10.0);  // pressing on the stop
+  EXPECT_NEAR(q1 - 0.3, u1 / kRevoluteStopStiffness, 1e-3 * u1 / kRevoluteStopStiffness);
+  EXPECT_EQ(static_cast<int>(r.trace->at(end, "limits")), 2);  // bit 1: joint 1, high stop
+}
+
+// Without overrides the URDF decides: rp_arm.urdf's q1 is continuous (no stop), its q2 has
+// [0.05, 2] m, so the same revolute command goes through, and the prismatic command stops
+// at 2 m only.
+TEST(ChainJointStops, ContinuousJointsHaveNoStop) {
+  json doc = as_chain(arm_scenario(0.0, false, {{"x", 0.5}}, {0.5, 0.0}, {0.0, 0.0}, 3.0));
+  doc["stages"][0]["axes"][1]["command"] = {{"x", "0.15*min(ts, 2)"}};
+  const SimRun r = run_json(doc);
+  ASSERT_TRUE(r.summary.outcome.ok()) << r.summary.outcome.message;
+  const auto q1 = r.trace->series("q1"), limits = r.trace->series("limits");
+  EXPECT_NEAR(q1.back(), std::atan(0.6), 1e-3);
+  EXPECT_TRUE(std::all_of(limits.begin(), limits.end(), [](double v) { return v == 0.0; }));
+}
+
+}  // namespace
+}  // namespace hic::sim::test
