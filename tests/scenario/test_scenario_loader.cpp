@@ -8,6 +8,7 @@
 #include <string>
 
 #include "common/error.h"
+#include "io/json_document.h"
 #include "io/scenario_loader.h"
 #include "scenario/symbols.h"
 
@@ -366,6 +367,23 @@ TEST(SerialChainLoader, PumaScenarioHasSixJointSymbolsAndThreeAxes) {
   EXPECT_FALSE(chain->torque_limit.has_value());
   ASSERT_TRUE(chain->table.has_value());
   EXPECT_DOUBLE_EQ(chain->table->normal[2], 1.0);
+}
+
+// plant.joint_stops overrides the URDF's stops per joint: a null range removes one.
+TEST(SerialChainLoader, JointStopOverridesArePerJoint) {
+  auto doc = read_json_file(std::string(HIC_SOURCE_DIR) + "/scenarios/peg_in_hole_urdf.json");
+  doc["plant"]["urdf"] = std::string(HIC_SOURCE_DIR) + "/models/rp_arm.urdf";
+  doc["plant"]["joint_stops"] = {{"limits", {nullptr, {0.1, 1.5}}},
+                                 {"stiffness", {2e4, 3e5}},
+                                 {"damping", {0.0, 400.0}}};
+  const auto s = parse_scenario(doc, "doc.json");
+  const auto& stops = std::get<scenario::SerialChainPlant>(s.plant).joint_stops;
+  ASSERT_TRUE(stops.limits && stops.stiffness && stops.damping);
+  EXPECT_FALSE((*stops.limits)[0].has_value());
+  EXPECT_EQ((*stops.limits)[1], (std::pair<double, double>{0.1, 1.5}));
+  EXPECT_EQ(*stops.stiffness, (std::vector<double>{2e4, 3e5}));
+  EXPECT_EQ(*stops.damping, (std::vector<double>{0.0, 400.0}));
+  EXPECT_EQ(stops.pointer, "/plant/joint_stops");
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 
 #include "arm_test_scenarios.h"
 #include "plants/joint_stops.h"
+#include "plants/serial_chain_plant.h"
 
 namespace hic::sim::test {
 namespace {
@@ -94,6 +95,22 @@ TEST(ChainJointStops, ContinuousJointsHaveNoStop) {
   const auto q1 = r.trace->series("q1"), limits = r.trace->series("limits");
   EXPECT_NEAR(q1.back(), std::atan(0.6), 1e-3);
   EXPECT_TRUE(std::all_of(limits.begin(), limits.end(), [](double v) { return v == 0.0; }));
+}
+
+// planar_3r.urdf: three revolute joints with ranges (+-3, +-2.8, +-2.8 rad): three stops,
+// two roots each, and none for the PUMA's continuous joints.
+TEST(ChainJointStops, EveryLimitedUrdfJointGetsAStop) {
+  json doc = as_chain(arm_scenario(0.0, false, {{"x", 0.8}}, {0.8, 0.3}, {0.0, 0.0}, 0.01));
+  doc["plant"]["urdf"] = std::string(HIC_SOURCE_DIR) + "/models/planar_3r.urdf";
+  doc["plant"]["tip"] = "tool";
+  doc["plant"]["posture"] = {{"q", {0.3, 0.5, 0.5}}};
+  doc["plant"]["torque_limit"] = {1e6, 1e6, 1e6};
+  const scenario::Scenario s = io::parse_scenario(doc, "test.json");
+  EXPECT_EQ(SerialChainPlant(s).root_count(), 6);
+  const scenario::Scenario puma =
+      io::parse_scenario(load_json("scenarios/puma_table_line.json"),
+                         std::string(HIC_SOURCE_DIR) + "/scenarios/x.json");
+  EXPECT_EQ(SerialChainPlant(puma).root_count(), 1);  // the table's only
 }
 
 }  // namespace
