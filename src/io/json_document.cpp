@@ -1,10 +1,9 @@
 #include "io/json_document.h"
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "common/error.h"
+#include "common/read_bounded.h"
 
 namespace hic::io {
 
@@ -114,12 +113,7 @@ nlohmann::json read_json_file(const std::string& path) {
   if (std::filesystem::is_directory(path, ignored)) {
     throw InputError("is a directory, not a JSON file", Location{path, "", std::nullopt});
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot open the file", Location{path, "", std::nullopt});
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError("cannot read the file", Location{path, "", std::nullopt});
-  return parse_json_text(text.str(), path);
+  return parse_json_text(read_bounded(path, "cannot open the file"), path);
 }
 
 std::string json_kind(const nlohmann::json& value) {

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include <console_bridge/console.h>
 #include <kdl/frames.hpp>
@@ -13,6 +11,7 @@
 
 #include "common/did_you_mean.h"
 #include "common/error.h"
+#include "common/read_bounded.h"
 
 namespace hic::model {
 namespace {
@@ -196,11 +195,7 @@ UrdfChain urdf_chain_from_text(const std::string& urdf_text, const std::string& 
 
 UrdfChain urdf_chain_from_file(const std::string& path, const std::string& base,
                                const std::string& tip) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot read the URDF file", Location{path, "", std::nullopt});
-  std::ostringstream text;
-  text << in.rdbuf();
-  return urdf_chain_from_text(text.str(), base, tip, path);
+  return urdf_chain_from_text(read_bounded(path, "cannot read the URDF file"), base, tip, path);
 }
 
 }  // namespace hic::model

@@ -4,22 +4,27 @@
 #    file through the same entry point; CTest runs it (label "fuzz"), a few seconds in all.
 #  - HIC_SIM_FUZZ=ON (clang only, scripts/fuzz.sh): fuzz_<name>, linked with libFuzzer under
 #    ASan + UBSan, the whole project instrumented by the top-level CMakeLists.txt.
-# Harness list: add "sweep" (fuzz_sweep.cpp, corpus/sweep/) once the sweep file reader exists.
-set(HIC_FUZZ_HARNESSES impedance expression scenario trace)
+set(HIC_FUZZ_HARNESSES impedance expression scenario trace sweep)
 set(HIC_FUZZ_LIBS_impedance hic_algebra)
 set(HIC_FUZZ_LIBS_expression hic_expr)
 set(HIC_FUZZ_LIBS_scenario hic_io)
 set(HIC_FUZZ_LIBS_trace hic_io hic_analysis)
+set(HIC_FUZZ_LIBS_sweep hic_sweep)
+
+# The sweep harness resolves relative base scenarios against the shipped sweeps' folder.
+set(HIC_FUZZ_DEFINITIONS HIC_FUZZ_SWEEP_DIR="${PROJECT_SOURCE_DIR}/scenarios/sweeps")
 
 foreach(name ${HIC_FUZZ_HARNESSES})
   if(HIC_SIM_FUZZ)
     add_executable(fuzz_${name} fuzz_${name}.cpp)
     target_link_libraries(fuzz_${name} PRIVATE ${HIC_FUZZ_LIBS_${name}} hic_warnings)
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+    target_compile_definitions(fuzz_${name} PRIVATE ${HIC_FUZZ_DEFINITIONS})
   endif()
   if(HIC_SIM_BUILD_TESTS)
     add_executable(replay_${name} fuzz_${name}.cpp replay_main.cpp)
     target_link_libraries(replay_${name} PRIVATE ${HIC_FUZZ_LIBS_${name}} hic_warnings)
+    target_compile_definitions(replay_${name} PRIVATE ${HIC_FUZZ_DEFINITIONS})
     add_test(NAME fuzz_replay_${name}
              COMMAND replay_${name} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
     set_tests_properties(fuzz_replay_${name} PROPERTIES LABELS fuzz TIMEOUT 120)

@@ -89,3 +89,34 @@ put("scenario", "class4-chain", json.dumps(dict(
     base, parameters=dict(base["parameters"], **{f"p{i}": f"p{i + 1} + 1" for i in range(200)},
                     p200=1.0))))
 put("trace", "class9-not-utf8", b"t,stage,x1\n0,a\xff,1\n0.1,b\xfe,2\n")
+
+# Sweep files: base scenario paths rewritten relative to scenarios/sweeps/, the folder the
+# sweep harness resolves them against (tests/fuzz/CMakeLists.txt).
+def rebased(document, source_dir):
+    def fix(path):
+        return os.path.relpath(os.path.normpath(os.path.join(source_dir, path)), "scenarios/sweeps")
+    if isinstance(document.get("scenario"), str):
+        document["scenario"] = fix(document["scenario"])
+    if isinstance(document.get("scenarios"), dict):
+        for key, value in document["scenarios"].items():
+            if isinstance(value, str):
+                document["scenarios"][key] = fix(value)
+    return document
+
+
+for path in sorted(glob.glob("scenarios/sweeps/*.json")) + sorted(
+        glob.glob("tests/sweep/*.json")) + sorted(glob.glob("tests/sweep/bad/*.json")):
+    with open(path) as f:
+        document = json.load(f)
+    put("sweep", "seed-" + path.replace("/", "_"),
+        json.dumps(rebased(document, os.path.dirname(path)), indent=1))
+with open("scenarios/fig5_resistive_position.json") as f:
+    fig5 = json.load(f)
+put("sweep", "seed-inline-scenario", json.dumps({
+    "name": "inline", "scenario": fig5,
+    "grid": {"combine": "zip", "parameters": {"K": {"values": [100, 200]},
+                                               "B": {"values": [10, 20]}}},
+    "derived": {"Be": "B/6"}}, indent=1))
+put("sweep", "class5-huge-grid", json.dumps({
+    "name": "huge", "scenario": "../fig5_resistive_position.json",
+    "grid": {"parameters": {"K": {"linspace": [1, 2, 1000000]}, "B": {"linspace": [1, 2, 1000000]}}}}))

@@ -62,6 +62,10 @@ expect2 "/output/every: must be an integer from 1 to 1000000, got 4294967296" va
 scenario seed 'd["seed"] = 18446744073709551615'
 expect2 "/seed: must be an integer from 0 to 9223372036854775807" validate "$WORK/seed.json"
 
+# Class 4 (input size): a path naming an endless device is refused at the size bound, not read
+# until memory runs out; the limit also applies to a sweep file and a URDF.
+expect2 "/dev/zero: the file is larger than 64 MiB" validate /dev/zero
+
 # Class 4: super-linear work. 1,500 chained parameters, and a degree-1024 impedance.
 scenario chain 'd["parameters"].update({f"p{i}": f"p{i + 1} + 1" for i in range(1500)}); d["parameters"]["p1500"] = 1.0'
 start=$(date +%s%N)
