@@ -36,6 +36,8 @@ configure_file(builtin_scenario_text.h.in
 # third-party header (issue 14). Silenced for this one file in that build only; our code keeps
 # -Werror everywhere else. (docs/reliability.md, "Sanitizers")
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_FLAGS MATCHES "-fsanitize=[a-z,]*address")
-  set_source_files_properties(schema_validator.cpp PROPERTIES
+  # Source properties are scoped to the directory that creates the target (src/), hence
+  # TARGET_DIRECTORY.
+  set_source_files_properties(schema_validator.cpp TARGET_DIRECTORY hic_io PROPERTIES
                               COMPILE_OPTIONS -Wno-maybe-uninitialized)
 endif()
