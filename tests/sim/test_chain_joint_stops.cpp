@@ -75,13 +75,18 @@ TEST(ChainJointStops, ARevoluteJointHeldOnItsStopBalancesTheTorqueWithTheStopSpr
   json doc = as_chain(arm_scenario(0.0, false, {{"x", 0.5}}, {0.5, 0.0}, {0.0, 0.0}, 3.0));
   doc["stages"][0]["axes"][1]["command"] = {{"x", "0.15*min(ts, 2)"}};
   doc["plant"]["joint_stops"] = {{"limits", {{-1.0, 0.3}, nullptr}}};
-  const SimRun r = run_json(doc);
-  ASSERT_TRUE(r.summary.outcome.ok()) << r.summary.outcome.message;
-  const std::size_t end = r.trace->rows() - 1;
-  const double q1 = r.trace->at(end, "q1"), u1 = r.trace->at(end, "u1");
-  ASSERT_GT(u1, 10.0);  // pressing on the stop
-  EXPECT_NEAR(q1 - 0.3, u1 / kRevoluteStopStiffness, 1e-3 * u1 / kRevoluteStopStiffness);
-  EXPECT_EQ(static_cast<int>(r.trace->at(end, "limits")), 2);  // bit 1: joint 1, high stop
+  // The default stiffness, then a scenario's override (damping: critical for each).
+  for (const double k : {kRevoluteStopStiffness, 3e4}) {
+    SCOPED_TRACE(k);
+    if (k != kRevoluteStopStiffness) doc["plant"]["joint_stops"]["stiffness"] = {k, 1e5};
+    const SimRun r = run_json(doc);
+    ASSERT_TRUE(r.summary.outcome.ok()) << r.summary.outcome.message;
+    const std::size_t end = r.trace->rows() - 1;
+    const double q1 = r.trace->at(end, "q1"), u1 = r.trace->at(end, "u1");
+    ASSERT_GT(u1, 10.0);  // pressing on the stop
+    EXPECT_NEAR(q1 - 0.3, u1 / k, 1e-3 * u1 / k);
+    EXPECT_EQ(static_cast<int>(r.trace->at(end, "limits")), 2);  // bit 1: joint 1, high stop
+  }
 }
 
 // Without overrides the URDF decides: rp_arm.urdf's q1 is continuous (no stop), its q2 has
