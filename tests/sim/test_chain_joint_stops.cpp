@@ -83,8 +83,8 @@ TEST(ChainJointStops, ARevoluteJointHeldOnItsStopBalancesTheTorqueWithTheStopSpr
     ASSERT_TRUE(r.summary.outcome.ok()) << r.summary.outcome.message;
     const std::size_t end = r.trace->rows() - 1;
     const double q1 = r.trace->at(end, "q1"), u1 = r.trace->at(end, "u1");
-    ASSERT_GT(u1, 10.0);  // pressing on the stop
-    EXPECT_NEAR(q1 - 0.3, u1 / k, 1e-3 * u1 / k);
+    ASSERT_GT(u1, 10.0);                                         // pressing on the stop
+    EXPECT_NEAR(q1 - 0.3, u1 / k, 1e-6 * u1 / k);                // at rest after 1 s on the stop
     EXPECT_EQ(static_cast<int>(r.trace->at(end, "limits")), 2);  // bit 1: joint 1, high stop
   }
 }
