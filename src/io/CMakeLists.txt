@@ -11,6 +11,7 @@ target_sources(hic_io PRIVATE
   scenario_loader.cpp
   scenario_loader_values.cpp
   scenario_loader_plant.cpp
+  scenario_loader_contacts.cpp
   scenario_loader_stages.cpp
   scenario_loader_joint_controller.cpp
 )

@@ -29,6 +29,11 @@ scenario::Guard read_guard(const JsonReader& reader, const nlohmann::json& value
 void read_plant(const JsonReader& reader, const nlohmann::json& value, const std::string& pointer,
                 scenario::Scenario& scenario);
 
+// The serial chain's "contacts": the 3-D solids (scenario_loader_contacts.cpp).
+std::vector<scenario::ContactSolidSpec> read_contacts(const JsonReader& reader,
+                                                      const nlohmann::json& value,
+                                                      const std::string& pointer);
+
 // A controller object whose "type" is a joint-space controller ("vsmfc", "computed_torque",
 // or a misspelling of a type other than "hic"): read by read_joint_controller
 // (scenario_loader_joint_controller.cpp). Needs scenario.plant already filled.

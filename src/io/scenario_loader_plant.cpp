@@ -247,6 +247,16 @@ SerialChainPlant read_serial_chain(const JsonObject& object, const Scenario& sce
     }
     plant.table = read_table(reader, object.require("table"), object.pointer("table"));
   }
+  if (object.has("contacts")) {
+    if (plant.task_axes.size() != 3) {
+      reader.fail(object.pointer("contacts"), "the contacts are 3-D solids: they need \"task\": \"xyz\"");
+    }
+    if (plant.table) {
+      reader.fail(object.pointer("contacts"),
+                  "give either \"table\" or \"contacts\" (a table is a half_space contact)");
+    }
+    plant.contacts = read_contacts(reader, object.require("contacts"), object.pointer("contacts"));
+  }
   if (object.has("torque_limit")) {
     const auto values =
         reader.numbers(object.require("torque_limit"), object.pointer("torque_limit"),
@@ -289,7 +299,7 @@ void read_plant(const JsonReader& reader, const nlohmann::json& value, const std
     const JsonObject object(reader, value, pointer,
                             {"type", "urdf", "base", "tip", "task", "gravity", "tool_offset",
                              "controller_mass_scale", "posture", "singularity", "tool", "surface",
-                             "table", "torque_limit"},
+                             "table", "contacts", "torque_limit"},
                             "a serial_chain plant");
     SerialChainPlant chain = read_serial_chain(object, scenario);
     axes = chain.task_axes.size();

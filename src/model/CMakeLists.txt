@@ -1,6 +1,8 @@
 target_link_libraries(hic_model PUBLIC Eigen3::Eigen urdfdom::urdfdom_model ${orocos_kdl_LIBRARIES})
 target_include_directories(hic_model SYSTEM PUBLIC ${orocos_kdl_INCLUDE_DIRS})
 target_sources(hic_model PRIVATE
+  contact_geometry/point_contact.cpp
+  contact_geometry/solid.cpp
   operational_space.cpp
   revolute_prismatic_arm.cpp
   serial_chain.cpp

@@ -39,6 +39,24 @@ model::UrdfChain scaled(model::UrdfChain c, double scale) {
 
 Eigen::Vector3d vec3(const double v[3]) { return {v[0], v[1], v[2]}; }
 
+model::ContactSolid to_model(const scenario::ContactSolidSpec& c) {
+  model::ContactSolid out;
+  model::Solid& s = out.solid;
+  s.kind = static_cast<model::SolidKind>(c.kind);
+  s.point = vec3(c.point);
+  s.normal = vec3(c.normal);
+  s.min = vec3(c.min);
+  s.max = vec3(c.max);
+  s.hole_shape = c.round_hole ? model::HoleShape::round : model::HoleShape::rectangular;
+  s.hole_center = {c.hole_center[0], c.hole_center[1]};
+  s.hole_half = {c.hole_size[0] / 2.0, c.hole_size[1] / 2.0};
+  s.hole_radius = c.hole_radius;
+  s.hole_depth = c.hole_depth;
+  model::validate(s);  // the loader checked it already, with the pointers
+  out.material = {c.stiffness, c.damping, c.mu, c.viscous, c.stick_stiffness, c.stick_damping};
+  return out;
+}
+
 }  // namespace
 
 SerialChainPlant::SerialChainPlant(const scenario::Scenario& s) : work_(std::make_unique<Work>()) {
@@ -64,6 +82,7 @@ SerialChainPlant::SerialChainPlant(const scenario::Scenario& s) : work_(std::mak
   for (int i = 0; i < m_; ++i) gravity_task_(i) = spec.gravity[task_.axes[static_cast<std::size_t>(i)]];
   if (spec.surface) surface_ = to_model(*spec.surface);
   table_ = spec.table;
+  for (const auto& c : spec.contacts) solids_.push_back(to_model(c));
   torque_limit_.assign(static_cast<std::size_t>(n_), 0.0);
   for (int j = 0; j < n_; ++j) torque_limit_[static_cast<std::size_t>(j)] = joints_[static_cast<std::size_t>(j)].effort;
   if (spec.torque_limit) torque_limit_ = *spec.torque_limit;
@@ -82,6 +101,10 @@ SerialChainPlant::SerialChainPlant(const scenario::Scenario& s) : work_(std::mak
     mode_ = model::initial_mode(*surface_, {p[0], p[1]}, {p[2], p[3]}, tip_load(y.data()));
   }
   if (table_) on_table_ = table_force(y.data()) > 0.0;
+  if (!solids_.empty()) {
+    const Eigen::Map<const Eigen::Vector3d> pv(p), pdv(p + 3);
+    point_mode_ = model::initial_mode(solids_, pv, pdv, point_load(y.data()));
+  }
 }
 
 SerialChainPlant::~SerialChainPlant() = default;
@@ -128,6 +151,14 @@ model::TipLoad SerialChainPlant::tip_load(const double* y) const {
   return load;
 }
 
+// Everything on the tool but the contact: the wrist spring and the tool's weight.
+model::PointLoad SerialChainPlant::point_load(const double* y) const {
+  const Eigen::VectorXd F = spring_force(y);
+  model::PointLoad load;
+  load.force = Eigen::Vector3d(F(0), F(1), F(2)) + tool_.mass * gravity_task_.head<3>();
+  return load;
+}
+
 // Normal push of the table on the tool: k depth - c (rate of depth), depth = (point - p) . n.
 double SerialChainPlant::table_force(const double* y) const {
   const Eigen::Map<const Eigen::Vector3d> p(y + 2 * n_), pd(y + 2 * n_ + 3);
@@ -162,6 +193,9 @@ bool SerialChainPlant::derivative(double, const double* y, double* ydot) const {
     contact(1) = c(1);
   }
   if (table_) contact = table_contact(y);
+  if (!solids_.empty()) {
+    contact = model::contact_force(solids_, point_mode_, p.head<3>(), pd.head<3>());
+  }
   std::copy(w.qd.data(), w.qd.data() + n_, ydot);
   std::copy(w.qdd.data(), w.qdd.data() + n_, ydot + n_);
   std::copy(pd.data(), pd.data() + m_, ydot + 2 * n_);
@@ -174,7 +208,7 @@ bool SerialChainPlant::derivative(double, const double* y, double* ydot) const {
 // Root functions: the surface's of its current mode, or the table's one. All fall through 0
 // at the event: free, the gap to the table plane; in contact, the table's normal push.
 int SerialChainPlant::root_count() const {
-  return surface_roots() + (table_ ? 1 : 0);
+  return surface_roots() + (table_ ? 1 : 0) + solid_roots();
 }
 
 void SerialChainPlant::roots(double, const double* y, double* g) const {
@@ -187,6 +221,10 @@ void SerialChainPlant::roots(double, const double* y, double* g) const {
     const double gap = (pv - vec3(table_->point)).dot(vec3(table_->normal));
     g[surface_roots()] = on_table_ ? table_force(y) : gap;
   }
+  if (!solids_.empty()) {
+    const Eigen::Map<const Eigen::Vector3d> pv(p), pdv(p + 3);
+    model::root_functions(solids_, point_mode_, pv, pdv, g + surface_roots() + (table_ ? 1 : 0));
+  }
 }
 
 bool SerialChainPlant::on_roots(double, double* y, const int* directions) {
@@ -194,6 +232,14 @@ bool SerialChainPlant::on_roots(double, double* y, const int* directions) {
   if (table_ && directions[surface_roots()] != 0) {
     on_table_ = !on_table_;
     changed = true;
+  }
+  if (!solids_.empty()) {
+    const Eigen::Map<const Eigen::Vector3d> pv(y + 2 * n_), pdv(y + 2 * n_ + 3);
+    const model::PointContactMode next =
+        model::next_mode(solids_, point_mode_, pv, pdv, directions + surface_roots() + (table_ ? 1 : 0),
+                         point_load(y));
+    changed = changed || !(next == point_mode_);
+    point_mode_ = next;
   }
   if (!surface_) return changed;
   const double* p = y + 2 * n_;
@@ -269,6 +315,7 @@ void SerialChainPlant::extra_values(double, const double* y, double* out) const 
   double contact = 0.0;
   if (surface_) contact = static_cast<double>(mode_.face);
   if (table_) contact = on_table_ ? 1.0 : 0.0;
+  if (!solids_.empty()) contact = model::contact_code(point_mode_);
   out[2 * n_ + m_] = contact;
   out[2 * n_ + m_ + 1] = saturated_now_ ? 16.0 : 0.0;  // as the arm: 16 = torque limit clipped u
 }
@@ -283,6 +330,7 @@ std::string SerialChainPlant::mode_name() const {
            std::string(model::to_string(mode_.friction));
   }
   if (table_) return on_table_ ? "table" : "free";
+  if (!solids_.empty()) return model::mode_name(solids_, point_mode_);
   return {};
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // A serial chain read from URDF (docs/serial-chain.md) carrying the passive tool of the arm
 // plant on a spring-damper, in a task space of m = 2 or 3 of the tool point's coordinates,
-// optionally against the planar surface with a hole (m = 2) or a half-space table (m = 3).
+// optionally against the planar surface with a hole (m = 2), a half-space table or a set of
+// solids (m = 3, model/contact_geometry/).
 // State: q (n), qd (n), then the tool p (m) and pd (m).
 //   D(q) qdd + C(q, qd) qd + g(q) + B qd = u - J^T F     chain (KDL), F = wrist force on the tool
 //   m_t pdd = F + F_contact(p, pd) + m_t S gravity        tool
@@ -16,6 +17,7 @@
 
 #include <Eigen/Core>
 
+#include "model/contact_geometry/point_contact.h"
 #include "model/contact_mode.h"
 #include "model/operational_space.h"
 #include "model/serial_chain.h"
@@ -55,6 +57,7 @@ class SerialChainPlant final : public ControlledPlant {
   model::TipLoad tip_load(const double* y) const;       // surface tasks only
   double table_force(const double* y) const;            // N, normal push of the table
   Eigen::VectorXd table_contact(const double* y) const;
+  model::PointLoad point_load(const double* y) const;  // contacts (solids) only
 
   std::string file_;  // the scenario's, for errors
   int n_ = 0, m_ = 0;
@@ -68,6 +71,8 @@ class SerialChainPlant final : public ControlledPlant {
   std::optional<scenario::TableSpec> table_;
   model::ContactMode mode_;
   bool on_table_ = false;
+  std::vector<model::ContactSolid> solids_;  // "contacts": 3-D solids (docs/contact-3d.md)
+  model::PointContactMode point_mode_;
   std::vector<double> torque_limit_;  // per joint, 0: none
   std::vector<model::ChainJoint> joints_;
   Eigen::VectorXd x0_, v0_;
@@ -80,6 +85,7 @@ class SerialChainPlant final : public ControlledPlant {
   double smallest_manipulability_ = 1e300;
   long out_of_range_samples_ = 0;
   int surface_roots() const { return surface_ ? model::root_count(mode_) : 0; }
+  int solid_roots() const { return solids_.empty() ? 0 : model::root_count(solids_, point_mode_); }
 };
 
 }  // namespace hic::sim

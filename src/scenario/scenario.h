@@ -198,6 +198,28 @@ struct TableSpec {
   std::string pointer;
 };
 
+// One solid of the serial chain's 3-D contact geometry (docs/contact-3d.md), axis-aligned in
+// the base frame; the loader has checked it. Material fields as the planar surface's.
+struct ContactSolidSpec {
+  enum class Kind { half_space, box, box_with_hole } kind = Kind::half_space;
+  double point[3] = {0.0, 0.0, 0.0};   // m, half-space: a point of its plane
+  double normal[3] = {0.0, 0.0, 1.0};  // unit, half-space: out of the material
+  double min[3] = {0.0, 0.0, 0.0};     // m, boxes: lower corner
+  double max[3] = {0.0, 0.0, 0.0};     // m, boxes: upper corner (top face z = max[2])
+  bool round_hole = true;              // box_with_hole: round, else rectangular
+  double hole_center[2] = {0.0, 0.0};  // m, (x, y) of the hole's axis
+  double hole_size[2] = {0.0, 0.0};    // m, rectangular hole: widths along x and y
+  double hole_radius = 0.0;            // m, round hole
+  double hole_depth = 0.0;             // m, below the top face (blind)
+  double stiffness = 0.0;              // N/m
+  double damping = 0.0;                // N s/m
+  double mu = 0.0;                     // 1, Coulomb (static = kinetic)
+  double viscous = 0.0;                // N s/m, while slipping
+  double stick_stiffness = 0.0;        // N/m, while sticking
+  double stick_damping = 0.0;          // N s/m
+  std::string pointer;
+};
+
 struct SerialChainPlant {
   std::string urdf;                      // the file, resolved against the scenario's folder
   std::string base;                      // link names
@@ -215,6 +237,7 @@ struct SerialChainPlant {
   ToolSpec tool;
   std::optional<SurfaceSpec> surface;  // two-axis tasks: the surface with a hole (task plane)
   std::optional<TableSpec> table;      // three-axis tasks: a half-space
+  std::vector<ContactSolidSpec> contacts;  // three-axis tasks: solids (not with `table`)
   std::optional<std::vector<double>> torque_limit;  // per joint; default: the URDF's efforts
   std::string pointer;
   int joints() const { return static_cast<int>(joint_names.size()); }
