@@ -176,8 +176,9 @@ Eigen::Vector3d contact_force(const std::vector<ContactSolid>& solids, const Poi
   if (m.slide == Slide::frictionless) return f - mat.viscous * vt;
   if (m.slide == Slide::slip) {
     const double speed = vt.norm();
-    // Along vt while it keeps to s0's side, past the root along s0: the RHS is smooth
-    // within the mode and continuous at the switch.
+    // Against vt while it keeps to s0's side, past the root along s0: the RHS is continuous
+    // at the switch. Near a stop this is stiff (a sideways velocity decays at the rate
+    // mu fn / (m |vt|)): an adaptive integrator takes small steps there.
     const Eigen::Vector3d s = (vt.dot(m.slip) > 0.0 && speed > 0.0) ? Eigen::Vector3d(vt / speed)
                                                                      : m.slip;
     return f - mat.mu * fn * s - mat.viscous * vt;

@@ -6,7 +6,7 @@
 // Normal push of one face (Kelvin-Voigt, as the planar surface and the table):
 //   fn = max(0, k depth + c d(depth)/dt), along the face's outward normal n;
 // Coulomb friction along the face, mu fn, with a stick spring; viscous b while slipping:
-//   slip:  ft = -mu fn s - b vt,  s = vt / |vt| (the slip direction; s0 once vt . s0 <= 0)
+//   slip:  ft = -mu fn s - b vt,  s = vt / |vt| (s0, the direction at slip onset, once vt . s0 <= 0)
 //   stick: ft = clamp_|.|<=mu fn ( P_t (-k_t (p - anchor) - c_t vt) )
 // vt = P_t pd, P_t = I - n n^T. Two or more faces at once (a concave corner): each face's
 // normal push, no friction, as the planar surface's corners.
@@ -76,7 +76,7 @@ enum class PointRootKind {
   enter_neighbour,  // a concave neighbour of a face in contact: minus its depth
   corner_depth,     // several faces: a face's depth
   normal_force,     // one loaded face: k depth + c rate
-  slip_velocity,    // slip: vt . s0
+  slip_velocity,    // slip: vt . s0 (a stop, or a turn by more than 90 degrees)
   stick_limit,      // stick: mu fn - |ft| (ft unclamped)
   penetration,      // separating: depth
   reload,           // separating: -(k depth + c rate)
