@@ -282,8 +282,12 @@ TEST(PointContact, SlipForceOpposesTheVelocityAndItsRootFallsAtAStop) {
   EXPECT_NEAR((f - expected).norm(), 0.0, 1e-12);
   // With s0 along x, a velocity along y: still against vt (true Coulomb in the plane).
   m.slip = Eigen::Vector3d::UnitX();
-  const Eigen::Vector3d f2 = contact_force(solids, m, p, Eigen::Vector3d(0.01, 0.3, 0.0));
-  EXPECT_NEAR(f2.head<2>().normalized().dot(Eigen::Vector2d(0.01, 0.3).normalized()), -1.0, 1e-9);
+  const Eigen::Vector3d vt(0.01, 0.3, 0.0);
+  const Eigen::Vector3d f2 = contact_force(solids, m, p, vt) + 2.0 * vt;  // less the viscous part
+  // (leaning on s0 by v_s = 1 mm/s: s = (vt + v_s s0) / |vt + v_s s0|)
+  const Eigen::Vector2d lean = Eigen::Vector2d(0.01 + 1e-3, 0.3).normalized();
+  EXPECT_NEAR(f2.head<2>().normalized().dot(lean), -1.0, 1e-12);
+  EXPECT_NEAR(f2.head<2>().norm(), 0.5 * 10.0, 1e-9);
   // The slip root (after the normal force's): vt . s0.
   double g[8];
   ASSERT_EQ(root_count(solids, m), 2);

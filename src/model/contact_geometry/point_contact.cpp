@@ -10,7 +10,9 @@ namespace {
 
 // A point sliding slower than this at a slip root has stopped (the stick-or-slip test
 // decides); faster, its path turned more than 90 degrees from s0 and it slips on along vt.
-constexpr double kStopSpeed = 1e-6;  // m/s
+constexpr double kStopSpeed = 1e-4;  // m/s, a tenth of kSlipLeanSpeed
+// Below about this tangential speed the slip direction leans on s0 (contact_force).
+constexpr double kSlipLeanSpeed = 1e-3;  // m/s
 
 Eigen::Vector3d tangential(const Eigen::Vector3d& n, const Eigen::Vector3d& v) {
   return v - n.dot(v) * n;
@@ -175,12 +177,12 @@ Eigen::Vector3d contact_force(const std::vector<ContactSolid>& solids, const Poi
   const ContactMaterial& mat = s.material;
   if (m.slide == Slide::frictionless) return f - mat.viscous * vt;
   if (m.slide == Slide::slip) {
-    const double speed = vt.norm();
-    // Against vt while it keeps to s0's side, past the root along s0: the RHS is continuous
-    // at the switch. Near a stop this is stiff (a sideways velocity decays at the rate
-    // mu fn / (m |vt|)): an adaptive integrator takes small steps there.
-    const Eigen::Vector3d s = (vt.dot(m.slip) > 0.0 && speed > 0.0) ? Eigen::Vector3d(vt / speed)
-                                                                     : m.slip;
+    // s = (vt + v_s s0) / |vt + v_s s0| while vt keeps to s0's side, s0 past the root: s0 at
+    // slip onset (vt ~ 0), vt's direction once |vt| >> v_s. A bare vt / |vt| is stiff near
+    // the onset: a sideways velocity decays at the rate mu fn / (m |vt|), unbounded; v_s
+    // bounds it by mu fn / (m v_s).
+    const Eigen::Vector3d lean = vt + kSlipLeanSpeed * m.slip;
+    const Eigen::Vector3d s = vt.dot(m.slip) > 0.0 ? Eigen::Vector3d(lean.normalized()) : m.slip;
     return f - mat.mu * fn * s - mat.viscous * vt;
   }
   Eigen::Vector3d ft = stick_force(mat, fp.normal, m, p, pd);  // stick

@@ -6,7 +6,8 @@
 // Normal push of one face (Kelvin-Voigt, as the planar surface and the table):
 //   fn = max(0, k depth + c d(depth)/dt), along the face's outward normal n;
 // Coulomb friction along the face, mu fn, with a stick spring; viscous b while slipping:
-//   slip:  ft = -mu fn s - b vt,  s = vt / |vt| (s0, the direction at slip onset, once vt . s0 <= 0)
+//   slip:  ft = -mu fn s - b vt,  s = (vt + v_s s0) / |vt + v_s s0|, v_s = 1 mm/s, s0 the
+//          direction at slip onset (s = s0 once vt . s0 <= 0)
 //   stick: ft = clamp_|.|<=mu fn ( P_t (-k_t (p - anchor) - c_t vt) )
 // vt = P_t pd, P_t = I - n n^T. Two or more faces at once (a concave corner): each face's
 // normal push, no friction, as the planar surface's corners.
