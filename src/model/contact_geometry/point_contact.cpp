@@ -8,10 +8,9 @@ namespace hic::model {
 
 namespace {
 
-// A point sliding slower than this at a slip root has stopped (the stick-or-slip test
-// decides); faster, its path turned more than 90 degrees from s0 and it slips on along vt.
-constexpr double kStopSpeed = 1e-4;  // m/s, a tenth of kSlipLeanSpeed
-// Below about this tangential speed the slip direction leans on s0 (contact_force).
+// v_s: below about this tangential speed the slip direction leans on s0 (contact_force), and a
+// point slower than it at a slip root has stopped (the stick-or-slip test decides); faster,
+// its path turned more than 90 degrees from s0 and it slips on along vt.
 constexpr double kSlipLeanSpeed = 1e-3;  // m/s
 
 Eigen::Vector3d tangential(const Eigen::Vector3d& n, const Eigen::Vector3d& v) {
@@ -313,7 +312,7 @@ PointContactMode next_mode(const std::vector<ContactSolid>& solids, const PointC
     case PointRootKind::slip_velocity: {
       const Eigen::Vector3d vt = tangential(fp.normal, pd);
       PointContactMode out = m;
-      if (vt.norm() > kStopSpeed) {
+      if (vt.norm() > kSlipLeanSpeed) {
         out.slip = vt.normalized();
         return out;
       }
