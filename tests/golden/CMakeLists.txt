@@ -34,3 +34,12 @@ add_test(NAME golden_peg_in_hole_urdf_same_as_hand_derived
                  ${PROJECT_SOURCE_DIR} ${golden_out}/same_as peg_in_hole_urdf peg_in_hole)
 set_tests_properties(golden_peg_in_hole_urdf_same_as_hand_derived PROPERTIES LABELS golden
                      TIMEOUT 300)
+
+# The table of puma_table_line given as a frictionless half_space in "contacts" (the 3-D point
+# contact, docs/contact-3d.md) gives the table's trace within the golden tolerances.
+add_test(NAME golden_puma_table_as_half_space_same_as_table
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/same_as.sh $<TARGET_FILE:hic-sim>
+                 ${PROJECT_SOURCE_DIR} ${golden_out}/same_as
+                 ${CMAKE_CURRENT_SOURCE_DIR}/puma_table_as_half_space.json puma_table_line)
+set_tests_properties(golden_puma_table_as_half_space_same_as_table PROPERTIES LABELS golden
+                     TIMEOUT 300)
