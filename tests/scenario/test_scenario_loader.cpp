@@ -368,5 +368,27 @@ TEST(SerialChainLoader, PumaScenarioHasSixJointSymbolsAndThreeAxes) {
   EXPECT_DOUBLE_EQ(chain->table->normal[2], 1.0);
 }
 
+
+// The 3-D peg task's solid: a box with a round hole, its parameter-valued material resolved.
+TEST(SerialChainLoader, PegInHole3dHasOneBoxWithARoundHole) {
+  const scenario::Scenario s =
+      load_scenario(std::string(HIC_SOURCE_DIR) + "/scenarios/peg_in_hole_3d.json");
+  const auto* chain = std::get_if<scenario::SerialChainPlant>(&s.plant);
+  ASSERT_NE(chain, nullptr);
+  EXPECT_FALSE(chain->table.has_value());
+  ASSERT_EQ(chain->contacts.size(), 1u);
+  const scenario::ContactSolidSpec& c = chain->contacts[0];
+  EXPECT_EQ(c.kind, scenario::ContactSolidSpec::Kind::box_with_hole);
+  EXPECT_TRUE(c.round_hole);
+  EXPECT_DOUBLE_EQ(c.hole_radius, 0.003);
+  EXPECT_DOUBLE_EQ(c.hole_depth, 0.02);
+  EXPECT_DOUBLE_EQ(c.hole_center[0], 0.581);
+  EXPECT_DOUBLE_EQ(c.max[2], -0.15);
+  EXPECT_DOUBLE_EQ(c.stiffness, 1e5);  // "Kw"
+  EXPECT_DOUBLE_EQ(c.viscous, 5.0);    // "bv"
+  EXPECT_DOUBLE_EQ(c.mu, 0.2);
+  EXPECT_EQ(c.pointer, "/plant/contacts/0");
+}
+
 }  // namespace
 }  // namespace hic::io
