@@ -133,6 +133,13 @@ ContactSolidSpec read_solid(const JsonReader& reader, const nlohmann::json& valu
 std::vector<ContactSolidSpec> read_contacts(const JsonReader& reader, const nlohmann::json& value,
                                             const std::string& pointer) {
   const auto& list = reader.array(value, pointer, 1);
+  // Each solid not in contact has a root function; the point contact holds at most
+  // model::kMaxPointRoots of them (16 solids leave room for the roots of the faces in contact).
+  constexpr std::size_t kMaxSolids = 16;
+  if (list.size() > kMaxSolids) {
+    reader.fail(pointer, "at most " + std::to_string(kMaxSolids) + " contact solids, got " +
+                             std::to_string(list.size()));
+  }
   std::vector<ContactSolidSpec> out;
   for (std::size_t i = 0; i < list.size(); ++i) {
     out.push_back(read_solid(reader, list[i], json_pointer_append(pointer, i)));
