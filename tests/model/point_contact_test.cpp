@@ -267,6 +267,29 @@ TEST(PointContactRun, SlidesOffTheRimIntoTheHoleOntoTheBottomAndIntoTheCorner) {
   EXPECT_LT(run.pd.y(), v);
 }
 
+TEST(PointContactRun, PushedIntoARectangularHolesCornerItRestsOnThreeFaces) {
+  // A 1 kg point pushed by (1, 1, -1) N into the corner of the bottom and the x-high and
+  // y-high walls; each face's spring carries 1 N at rest: depth 1 N / k on each.
+  const Solid s = square_hole_box();  // x in [-0.01, 0.01], y in [-0.02, 0.02], bottom z = -0.005
+  const double k = 1e4;
+  EventRun run;
+  run.solids = {{s, {k, 200.0, 0.0, 0.0, 0.0, 0.0}}};  // zeta = 1 for 1 kg, frictionless
+  run.applied = [](double) { return Eigen::Vector3d(1.0, 1.0, -1.0); };
+  run.p = {0.009, 0.019, -0.004};  // 1 mm from each face: it reaches all three at once
+  run.pd.setZero();
+  run.start();
+  EXPECT_EQ(mode_name(run.solids, run.mode), "free");
+  run.run_to(2.0, 1e-4);
+  ASSERT_EQ(run.mode.count, 3);
+  EXPECT_EQ(contact_code(run.mode) / 100, 1);  // a corner
+  const Eigen::Vector3d rest(0.01 + 1.0 / k, 0.02 + 1.0 / k, -0.005 - 1.0 / k);
+  EXPECT_NEAR((run.p - rest).norm(), 0.0, 1e-9);
+  ASSERT_GE(run.events.size(), 1u);
+  EXPECT_NEAR(run.events[0].first, std::sqrt(2 * 0.001), 1e-9);  // 1 mm at 1 m/s^2
+  EXPECT_EQ(run.events[0].second.substr(0, 7), "corner:");
+  EXPECT_LE(run.events.size(), 8u);  // a few damped rebounds at most
+}
+
 TEST(PointContact, SlipForceOpposesTheVelocityAndItsRootFallsAtAStop) {
   Solid table;
   const std::vector<ContactSolid> solids = {{table, {1e5, 0.0, 0.5, 2.0, 1e6, 0.0}}};

@@ -88,6 +88,23 @@ PointContactMode enter_face(const std::vector<ContactSolid>& solids, const FaceC
   return stick_or_slip(s, m, fp, fn, p, load);
 }
 
+// A concave neighbour already penetrated joins the contact: its entry root would start
+// negative and never fall (entries exactly at a corner, e.g. a point arriving on its diagonal).
+void add_penetrated_neighbours(const std::vector<ContactSolid>& solids, PointContactMode& m,
+                               const Eigen::Vector3d& p) {
+  for (int i = 0; i < m.count && m.count < kMaxFaces; ++i) {
+    const FaceContact c = m.faces[static_cast<std::size_t>(i)];
+    const Solid& s = solid_of(solids, c).solid;
+    const Neighbours nb = concave_neighbours(s, c.face);
+    for (int k = 0; k < nb.count && m.count < kMaxFaces; ++k) {
+      const int g = nb.face[static_cast<std::size_t>(k)];
+      if (!has_face(m, c.solid, g) && face_point(s, g, p).depth > 0.0) {
+        m.faces[static_cast<std::size_t>(m.count++)] = {c.solid, g};
+      }
+    }
+  }
+}
+
 // The face of least penetration over all solids, entered; free when outside every solid.
 PointContactMode classify(const std::vector<ContactSolid>& solids, const Eigen::Vector3d& p,
                           const Eigen::Vector3d& pd, const PointLoad& load) {
@@ -103,6 +120,11 @@ PointContactMode classify(const std::vector<ContactSolid>& solids, const Eigen::
     }
   }
   if (best.solid < 0) return {};
+  PointContactMode m;
+  m.faces[0] = best;
+  m.count = 1;
+  add_penetrated_neighbours(solids, m, p);
+  if (m.count > 1) return m;  // a corner
   return enter_face(solids, best, p, pd, load);
 }
 
@@ -290,6 +312,7 @@ PointContactMode next_mode(const std::vector<ContactSolid>& solids, const PointC
     }
   }
   if (geometric) {
+    add_penetrated_neighbours(solids, faces, p);
     if (faces.count == 0) return classify(solids, p, pd, load);
     if (faces.count == 1) return enter_face(solids, faces.faces[0], p, pd, load);
     faces.slide = Slide::none;

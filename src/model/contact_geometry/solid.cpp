@@ -154,14 +154,14 @@ int least_penetration_face(const Solid& s, const Eigen::Vector3d& p) {
   const Eigen::Vector2d d = p.head<2>() - s.hole_center;
   for (int f = 0; f < face_count(s); ++f) {
     if (face_extent(s, f, p) < 0.0) continue;
-    // The hole's faces only across the hole's own cross-section (their planes extend past it).
-    if (f == face::hole_bottom && inside_hole_xy(s, p) < 0.0) continue;
-    if ((f == face::wall_x_low || f == face::wall_x_high) && !round_hole(s) &&
-        std::abs(d.y()) > s.hole_half.y()) continue;
-    if ((f == face::wall_y_low || f == face::wall_y_high) && std::abs(d.x()) > s.hole_half.x()) {
-      continue;
-    }
     const double depth = face_point(s, f, p).depth;
+    // The hole's faces only near the hole's own cross-section (their planes extend past it):
+    // not further outside it than the point is deep in the face (a corner entry stays in).
+    if (f == face::hole_bottom && -inside_hole_xy(s, p) > depth) continue;
+    if ((f == face::wall_x_low || f == face::wall_x_high) && !round_hole(s) &&
+        std::abs(d.y()) - s.hole_half.y() > depth) continue;
+    if ((f == face::wall_y_low || f == face::wall_y_high) &&
+        std::abs(d.x()) - s.hole_half.x() > depth) continue;
     if (depth >= 0.0 && depth < best_depth) {
       best = f;
       best_depth = depth;
