@@ -1,6 +1,8 @@
 #include "model/articulated_chain.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -145,6 +147,14 @@ ArticulatedChain::ArticulatedChain(const KDL::Chain& chain, const std::vector<do
 }
 
 void ArticulatedChain::kinematics(const double* q, const double* qd) const {
+  const auto n = bodies_.size();
+  if (swept_.size() == 2 * n && std::equal(q, q + n, swept_.begin()) &&
+      std::equal(qd, qd + n, swept_.begin() + static_cast<std::ptrdiff_t>(n))) {
+    return;  // every per-state quantity below is already that of (q, qd)
+  }
+  swept_.resize(2 * n);
+  std::copy(q, q + n, swept_.begin());
+  std::copy(qd, qd + n, swept_.begin() + static_cast<std::ptrdiff_t>(n));
   Eigen::Matrix3d R0 = Eigen::Matrix3d::Identity();
   Eigen::Vector3d p0 = Eigen::Vector3d::Zero();
   Vector6d v_parent = Vector6d::Zero();

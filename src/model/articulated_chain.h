@@ -49,6 +49,8 @@ class ArticulatedChain {
   int joints() const { return static_cast<int>(bodies_.size()); }
 
   // Forward sweep: every body's pose and spatial velocity at (q, qd), and the tool point.
+  // A call at the (q, qd) of the previous call returns at once: the integrator's first stage
+  // after a sample, the sensors and the step's last stage are all at one state.
   void kinematics(const double* q, const double* qd) const;
   const Eigen::Vector3d& tool_position() const { return tool_x_; }  // m, base frame
   const Eigen::Vector3d& tool_velocity() const { return tool_v_; }  // J qd, m/s
@@ -94,6 +96,7 @@ class ArticulatedChain {
   Eigen::Vector3d gravity_;
   Eigen::Vector3d tool_r_;  // tool point in the last body's frame
   mutable Eigen::Vector3d tool_x_ = Eigen::Vector3d::Zero(), tool_v_ = Eigen::Vector3d::Zero();
+  mutable std::vector<double> swept_;  // (q, qd) of the last sweep; empty: none yet
 };
 
 }  // namespace hic::model
