@@ -114,6 +114,17 @@ ArticulatedChain::ArticulatedChain(const KDL::Chain& chain, const std::vector<do
     b.tip_R = to_eigen(tip.M);
     b.tip_p = to_eigen(tip.p);
     b.axis = to_eigen(joint.JointAxis()).normalized();
+    if (!b.prismatic) {
+      // KDL's joint origin is a translation and its axis is in the parent's frame (URDF's rpy
+      // turned into the axis): with Q z = axis, pre Rot(axis, q) tip = (pre Q) Rz(q) (Q^T tip),
+      // so the joint turns about z of a constant frame and kinematics mixes two columns.
+      const Eigen::Matrix3d Q =
+          Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), b.axis).toRotationMatrix();
+      b.pre_R = b.pre_R * Q;
+      b.tip_R = Q.transpose() * b.tip_R;
+      b.tip_p = Q.transpose() * b.tip_p;
+      b.axis = Eigen::Vector3d::UnitZ();
+    }
     b.axis_is_z = b.axis.x() == 0.0 && b.axis.y() == 0.0 && b.axis.z() == 1.0;
     b.axis_c = b.tip_R.transpose() * b.axis;
     b.point_c = -b.tip_R.transpose() * b.tip_p;

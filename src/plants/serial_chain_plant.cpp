@@ -125,7 +125,7 @@ void SerialChainPlant::task_state(const double* y, Eigen::VectorXd& x, Eigen::Ve
   }
 }
 
-Eigen::VectorXd SerialChainPlant::spring_force(const double* y) const {
+SerialChainPlant::TaskVector SerialChainPlant::spring_force(const double* y) const {
   Eigen::VectorXd& x = work_->x;  // sized once: no allocation per call
   Eigen::VectorXd& v = work_->v;
   task_state(y, x, v);
@@ -135,7 +135,7 @@ Eigen::VectorXd SerialChainPlant::spring_force(const double* y) const {
 
 model::TipLoad SerialChainPlant::tip_load(const double* y) const {
   model::TipLoad load;
-  const Eigen::VectorXd F = spring_force(y);
+  const TaskVector F = spring_force(y);
   load.force = Eigen::Vector2d(F(0), F(1)) + tool_.mass * Eigen::Vector2d(gravity_task_(0), gravity_task_(1));
   load.inverse_inertia = Eigen::Matrix2d::Identity() / tool_.mass;
   return load;
@@ -149,8 +149,8 @@ double SerialChainPlant::table_force(const double* y) const {
   return table_->stiffness * depth + table_->damping * pd.dot(nrm) * -1.0;
 }
 
-Eigen::VectorXd SerialChainPlant::table_contact(const double* y) const {
-  Eigen::VectorXd f = Eigen::VectorXd::Zero(3);
+SerialChainPlant::TaskVector SerialChainPlant::table_contact(const double* y) const {
+  TaskVector f = TaskVector::Zero(3);
   if (!on_table_) return f;
   const Eigen::Map<const Eigen::Vector3d> pd(y + 2 * n_ + 3);
   const Eigen::Vector3d nrm = vec3(table_->normal);
@@ -161,7 +161,7 @@ Eigen::VectorXd SerialChainPlant::table_contact(const double* y) const {
 
 bool SerialChainPlant::derivative(double, const double* y, double* ydot) const {
   Work& w = *work_;
-  const Eigen::VectorXd F = spring_force(y);  // the chain's kinematics at y
+  const TaskVector F = spring_force(y);  // the chain's kinematics at y
   w.tau = u_;
   if (stops_) stops_->add_torque(y, y + n_, w.tau.data());  // + tau_stops
   // D qdd + C qd + g + B qd = tau - J^T F: the wrist force's reaction -F on the arm at the
@@ -170,7 +170,6 @@ bool SerialChainPlant::derivative(double, const double* y, double* ydot) const {
   for (int i = 0; i < m_; ++i) reaction(task_.axes[static_cast<std::size_t>(i)]) = -F(i);
   chain_->recursive().forward_dynamics(w.tau.data(), reaction, w.qdd.data());
   if (!w.qdd.allFinite()) return false;
-  using TaskVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1>;  // m <= 3, no heap
   TaskVector contact = TaskVector::Zero(m_);
   const Eigen::Map<const Eigen::VectorXd> p(y + 2 * n_, m_), pd(y + 2 * n_ + m_, m_);
   if (surface_) {
@@ -225,7 +224,7 @@ bool SerialChainPlant::on_roots(double, double* y, const int* directions) {
 }
 
 void SerialChainPlant::measure(double, const double* y, Sensors& out) const {
-  const Eigen::VectorXd F = spring_force(y);  // leaves x and v in work_
+  const TaskVector F = spring_force(y);  // leaves x and v in work_
   const Eigen::VectorXd& x = work_->x;
   const Eigen::VectorXd& v = work_->v;
   for (int i = 0; i < m_; ++i) {

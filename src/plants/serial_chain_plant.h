@@ -50,12 +50,13 @@ class SerialChainPlant final : public ControlledPlant {
 
  private:
   struct Work;  // per-call scratch, sized once
+  using TaskVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1>;  // m <= 3, no heap
   void hold(const Eigen::VectorXd& u);
   void task_state(const double* y, Eigen::VectorXd& x, Eigen::VectorXd& v) const;
-  Eigen::VectorXd spring_force(const double* y) const;  // F, N
+  TaskVector spring_force(const double* y) const;  // F, N
   model::TipLoad tip_load(const double* y) const;       // surface tasks only
   double table_force(const double* y) const;            // N, normal push of the table
-  Eigen::VectorXd table_contact(const double* y) const;
+  TaskVector table_contact(const double* y) const;
 
   std::string file_;  // the scenario's, for errors
   int n_ = 0, m_ = 0;
