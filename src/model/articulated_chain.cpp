@@ -155,6 +155,22 @@ ArticulatedChain::ArticulatedChain(const KDL::Chain& chain, const std::vector<do
     bodies_[i].Ic = inertia_about_com(inertia[i]);
   }
   tool_r_ = to_eigen(acc.p);
+  // The sweep works in each body's joint frame J = pre joint(q) (before the tip offset): the
+  // joint axis is then a column of J's rotation and the axis passes through J's origin, and
+  // J_i = J_{i-1} (tip_{i-1} pre_i) joint_i(q) needs one constant product per body. So pre
+  // becomes tip_{i-1} pre_i, and the centre of mass, the inertia and the tool point are put
+  // into the joint frame (tip x).
+  Eigen::Matrix3d prev_R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d prev_p = Eigen::Vector3d::Zero();
+  for (Body& b : bodies_) {
+    b.pre_p = prev_p + prev_R * b.pre_p;
+    b.pre_R = prev_R * b.pre_R;
+    b.com = b.tip_p + b.tip_R * b.com;
+    b.Ic = b.tip_R * b.Ic * b.tip_R.transpose();
+    prev_R = b.tip_R;
+    prev_p = b.tip_p;
+  }
+  tool_r_ = prev_p + prev_R * tool_r_;
 }
 
 void ArticulatedChain::kinematics(const double* q, const double* qd) const {
@@ -166,35 +182,37 @@ void ArticulatedChain::kinematics(const double* q, const double* qd) const {
   swept_.resize(2 * n);
   std::copy(q, q + n, swept_.begin());
   std::copy(qd, qd + n, swept_.begin() + static_cast<std::ptrdiff_t>(n));
-  Eigen::Matrix3d R0 = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d R0 = Eigen::Matrix3d::Identity();  // the previous body's joint frame
   Eigen::Vector3d p0 = Eigen::Vector3d::Zero();
   Vector6d v_parent = Vector6d::Zero();
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
     const Body& b = bodies_[i];
-    // the body's pose in the base: R0 pre joint(q) tip
+    // the body's joint frame in the base: R0 pre joint(q) (constructor: pre = tip_{i-1} pre_i)
     Eigen::Matrix3d A;
     A.noalias() = R0 * b.pre_R;
-    Eigen::Vector3d p = p0 + R0 * b.pre_p;
+    p0 += R0 * b.pre_p;
+    Eigen::Vector3d axis;
     if (b.prismatic) {
-      p += A * (b.axis * q[i]);
+      axis = A * b.axis;
+      p0 += axis * q[i];
     } else if (b.axis_is_z) {
       // A Rz(q): only the first two columns mix
       const double s = std::sin(q[i]), c = std::cos(q[i]);
       const Eigen::Vector3d a0 = A.col(0);
       A.col(0) = c * a0 + s * A.col(1);
       A.col(1) = c * A.col(1) - s * a0;
+      axis = A.col(2);
     } else {
       A = A * rotation(b.axis, q[i]);
+      axis = A * b.axis;
     }
-    b.p0 = p + A * b.tip_p;
-    b.R0.noalias() = A * b.tip_R;
-    R0 = b.R0;
-    p0 = b.p0;
-    const Eigen::Vector3d axis = R0 * b.axis_c;
+    R0 = A;
+    b.R0 = R0;
+    b.p0 = p0;
     if (b.prismatic) {
       b.S << 0.0, 0.0, 0.0, axis;
     } else {
-      b.S << axis, (p0 + R0 * b.point_c).cross(axis);
+      b.S << axis, p0.cross(axis);  // the axis passes through the joint frame's origin
     }
     b.qd = qd[i];
     const Vector6d vj = b.S * qd[i];

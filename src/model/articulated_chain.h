@@ -67,7 +67,7 @@ class ArticulatedChain {
 
  private:
   struct Body {
-    // constant: the child's pose in the parent is pre * joint(q) * tip
+    // constant: J_i = J_{i-1} pre joint(q) (pre = tip_{i-1} pre_i: constructor), body = J tip
     Eigen::Matrix3d pre_R, tip_R;
     Eigen::Vector3d pre_p, tip_p;
     Eigen::Vector3d axis;  // joint axis in the pre frame (unit)
@@ -75,12 +75,12 @@ class ArticulatedChain {
     bool prismatic = false;
     bool axis_is_z = false;  // every joint of the shipped models: written out in kinematics
     double mass = 0.0;     // kg, with the fixed segments carried
-    Eigen::Vector3d com = Eigen::Vector3d::Zero();  // centre of mass in the body frame
-    Eigen::Matrix3d Ic = Eigen::Matrix3d::Zero();   // about the centre of mass, body frame
+    Eigen::Vector3d com = Eigen::Vector3d::Zero();  // centre of mass in the joint frame
+    Eigen::Matrix3d Ic = Eigen::Matrix3d::Zero();   // about the centre of mass, joint frame
     double damping = 0.0;
     // per state (kinematics), spatial quantities in the base frame about its origin
-    mutable Eigen::Matrix3d R0 = Eigen::Matrix3d::Identity();  // orientation in the base
-    mutable Eigen::Vector3d p0 = Eigen::Vector3d::Zero();      // origin in the base
+    mutable Eigen::Matrix3d R0 = Eigen::Matrix3d::Identity();  // joint frame's rotation in the base
+    mutable Eigen::Vector3d p0 = Eigen::Vector3d::Zero();      // its origin in the base
     mutable Vector6d S = Vector6d::Zero();  // motion subspace
     mutable Vector6d v = Vector6d::Zero();  // spatial velocity
     mutable Vector6d c = Vector6d::Zero();  // velocity-product acceleration v x S qd
@@ -94,7 +94,7 @@ class ArticulatedChain {
   };
   std::vector<Body> bodies_;
   Eigen::Vector3d gravity_;
-  Eigen::Vector3d tool_r_;  // tool point in the last body's frame
+  Eigen::Vector3d tool_r_;  // tool point in the last joint frame
   mutable Eigen::Vector3d tool_x_ = Eigen::Vector3d::Zero(), tool_v_ = Eigen::Vector3d::Zero();
   mutable std::vector<double> swept_;  // (q, qd) of the last sweep; empty: none yet
 };
