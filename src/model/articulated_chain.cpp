@@ -233,26 +233,26 @@ void ArticulatedChain::kinematics(const double* q, const double* qd) const {
 void ArticulatedChain::forward_dynamics(const double* tau, const Eigen::Vector3d& f,
                                         double* qdd) const {
   const int n = joints();
-  for (const Body& b : bodies_) {
-    b.IA = b.I;
-    b.pA = cross_force(b.v, b.I * b.v);
-  }
-  {
-    // the force on the arm at the tool point as a spatial force (x x f, f)
-    const Body& last = bodies_.back();
-    last.pA.head<3>() -= tool_x_.cross(f);
-    last.pA.tail<3>() -= f;
-  }
+  // Each body's articulated inertia and bias force are its own plus what its child passes on;
+  // the child sets them (no separate initialising pass).
   for (int i = n - 1; i >= 0; --i) {
     const Body& b = bodies_[static_cast<std::size_t>(i)];
+    if (i == n - 1) {
+      b.IA = b.I;
+      b.pA = cross_force(b.v, b.I * b.v);
+      // the force on the arm at the tool point as a spatial force (x x f, f)
+      b.pA.head<3>() -= tool_x_.cross(f);
+      b.pA.tail<3>() -= f;
+    }
     b.U.noalias() = b.IA * b.S;
     b.d = b.S.dot(b.U);
     b.u = tau[i] - b.damping * b.qd - b.S.dot(b.pA);
     if (i == 0) break;
     const Body& parent = bodies_[static_cast<std::size_t>(i - 1)];
     b.IA.noalias() -= b.U * (b.U.transpose() / b.d);  // Ia, what body i passes on
-    parent.IA += b.IA;
-    parent.pA += b.pA + b.IA * b.c + b.U * (b.u / b.d);
+    parent.IA = parent.I + b.IA;
+    parent.pA = cross_force(parent.v, parent.I * parent.v) +
+                (b.pA + b.IA * b.c + b.U * (b.u / b.d));
   }
   Vector6d a_parent;
   a_parent << 0.0, 0.0, 0.0, -gravity_;
