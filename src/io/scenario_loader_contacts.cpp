@@ -26,12 +26,7 @@ void read_fixed(const JsonReader& reader, const JsonObject& object, const char* 
 }
 
 void read_material(const JsonObject& object, ContactSolidSpec& s) {
-  s.stiffness = object.number("stiffness", NumberRule::Positive);
-  s.damping = object.number_or("damping", 0.0, NumberRule::NonNegative);
-  s.mu = object.number_or("mu", 0.0, NumberRule::NonNegative);
-  s.viscous = object.number_or("viscous", 0.0, NumberRule::NonNegative);
-  s.stick_stiffness = object.number_or("stick_stiffness", 0.0, NumberRule::NonNegative);
-  s.stick_damping = object.number_or("stick_damping", 0.0, NumberRule::NonNegative);
+  read_contact_material(object, s);
   if (s.mu > 0.0 && !(s.stick_stiffness > 0.0)) {
     object.reader().fail(object.pointer("stick_stiffness"),
                          "Coulomb friction (mu > 0) needs a stick_stiffness > 0 N/m");

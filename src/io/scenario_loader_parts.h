@@ -33,6 +33,18 @@ scenario::JointStopsSpec read_joint_stops(const JsonReader& reader, const nlohma
 void read_plant(const JsonReader& reader, const nlohmann::json& value, const std::string& pointer,
                 scenario::Scenario& scenario);
 
+// The contact material shared by the planar surface and the 3-D solids (docs/contact-model.md):
+// stiffness, damping, Coulomb mu, viscous friction, the stick spring and its damping.
+template <class Material>
+void read_contact_material(const JsonObject& object, Material& s) {
+  s.stiffness = object.number("stiffness", NumberRule::Positive);
+  s.damping = object.number_or("damping", 0.0, NumberRule::NonNegative);
+  s.mu = object.number_or("mu", 0.0, NumberRule::NonNegative);
+  s.viscous = object.number_or("viscous", 0.0, NumberRule::NonNegative);
+  s.stick_stiffness = object.number_or("stick_stiffness", 0.0, NumberRule::NonNegative);
+  s.stick_damping = object.number_or("stick_damping", 0.0, NumberRule::NonNegative);
+}
+
 // The serial chain's "contacts": the 3-D solids (scenario_loader_contacts.cpp).
 std::vector<scenario::ContactSolidSpec> read_contacts(const JsonReader& reader,
                                                       const nlohmann::json& value,

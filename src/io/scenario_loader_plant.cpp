@@ -80,12 +80,7 @@ SurfaceSpec read_surface(const JsonReader& reader, const nlohmann::json& value,
                                                     format_number(s.hole_x2_low) + " m");
   }
   s.depth = object.number("depth", NumberRule::Positive);
-  s.stiffness = object.number("stiffness", NumberRule::Positive);
-  s.damping = object.number_or("damping", 0.0, NumberRule::NonNegative);
-  s.mu = object.number_or("mu", 0.0, NumberRule::NonNegative);
-  s.viscous = object.number_or("viscous", 0.0, NumberRule::NonNegative);
-  s.stick_stiffness = object.number_or("stick_stiffness", 0.0, NumberRule::NonNegative);
-  s.stick_damping = object.number_or("stick_damping", 0.0, NumberRule::NonNegative);
+  read_contact_material(object, s);
   return s;
 }
 
