@@ -84,7 +84,8 @@ TEST(StageMetrics, AStepBelowOnePercentOfItsEndsIsNoStep) {
     const AxisSample s = force(F[k], 10.09);
     acc.sample(static_cast<double>(k), 0, "slide", &s);
   }
-  const auto& a = acc.results().at(0).axes.at(0);
+  const std::vector<StageMetrics> results = acc.results();  // by value: keep it alive
+  const auto& a = results.at(0).axes.at(0);
   EXPECT_TRUE(std::isnan(a.overshoot));
   EXPECT_TRUE(std::isnan(a.settling_time));
   EXPECT_NEAR(a.rms_force_error, std::sqrt((0.09 * 0.09 + 1.09 * 1.09 + 0.04 * 0.04) / 3), 1e-12);
@@ -97,7 +98,8 @@ TEST(StageMetrics, NegativeStepAndNotSettled) {
     const AxisSample s = force(F[k], -5.0);
     acc.sample(0.5 * static_cast<double>(k), 0, "press", &s);
   }
-  const auto& a = acc.results().at(0).axes.at(0);
+  const std::vector<StageMetrics> results = acc.results();  // by value: keep it alive
+  const auto& a = results.at(0).axes.at(0);
   EXPECT_NEAR(a.overshoot, 1.0, kTol);  // beyond -5 by 1 N, in the step's direction
   EXPECT_NEAR(a.overshoot_percent, 20.0, 1e-10);
   EXPECT_TRUE(std::isnan(a.settling_time));  // the last sample is outside the band
