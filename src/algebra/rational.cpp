@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <tuple>
 #include <vector>
 
@@ -166,8 +167,15 @@ Rational Rational::reduced() const {
   Roots zeros_cancelled, poles_cancelled;
   pair_clusters(cluster_roots(n.roots()), cluster_roots(d.roots()), zeros_cancelled,
                 poles_cancelled);
-  n = deflate(n, zeros_cancelled);
-  d = deflate(d, poles_cancelled);
+  try {
+    const Polynomial n_deflated = deflate(n, zeros_cancelled);
+    d = deflate(d, poles_cancelled);
+    n = n_deflated;
+  } catch (const std::invalid_argument&) {
+    // At high degree (33 and up) the eigenvalue roots of a factor can pair a complex root
+    // without its conjugate, so a cancelled factor would not be real: cancel nothing then
+    // (the unreduced ratio is the same function). Found by fuzz_impedance.
+  }
 
   const double lead = d.leading_coefficient();
   return Rational((n * (1.0 / lead)).trimmed(), (d * (1.0 / lead)).trimmed());

@@ -166,6 +166,17 @@ int rejected_column(const std::string& text) {
   return 0;
 }
 
+// fuzz_impedance found it: the roots of this degree-33 ratio paired a complex zero with a pole
+// without their conjugates, and building the cancelled factor threw std::invalid_argument out
+// of parse_impedance. Now nothing is cancelled there and the value is the same function.
+TEST(ImpedanceParserLimits, AnUnpairedComplexCancellationIsNotAnError) {
+  const Rational z = parse_impedance("M^31*s-16/(s^32*s-pi/( 1) + 2)", kParameters);
+  const std::complex<double> s0(0.3, 0.7);  // M = 2
+  const std::complex<double> expected =
+      std::pow(2.0, 31) * s0 - 16.0 / (std::pow(s0, 33) - std::numbers::pi + 2.0);
+  EXPECT_LT(std::abs(z(s0) - expected), 1e-9 * std::abs(expected));
+}
+
 TEST(ImpedanceParserLimits, DeepParenthesesAreRefusedAtTheFirstTooDeepOne) {
   for (const std::size_t levels : {std::size_t{101}, std::size_t{100'000}}) {
     const std::string deep = std::string(levels, '(') + "s" + std::string(levels, ')');
