@@ -126,8 +126,14 @@ std::vector<Token> tokenize(std::string_view text) {
   return tokens;
 }
 
+// The degree as stored (exact zeros dropped, none below Polynomial's relative tolerance): it
+// bounds the work of every later operation, whereas degree() can hide a long tail of small
+// coefficients ("7^32 + s^32" has degree() 0 next to 7^32, yet its 32nd power holds 1025 terms).
 int degree_of(const Rational& z) {
-  return std::max(z.num().degree(), z.den().degree());
+  const auto stored = [](const Polynomial& p) {
+    return static_cast<int>(p.coefficients().size()) - 1;
+  };
+  return std::max(stored(z.num()), stored(z.den()));
 }
 
 // The degree cap (kMaxImpedanceDegree), checked after every operation at its operator.

@@ -208,6 +208,11 @@ TEST(ImpedanceParserLimits, DegreeIsCappedAtTheOperator) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.message(), "the power has degree 1024; at most 64 is allowed");
   }
+  // fuzz_impedance found it (a libFuzzer timeout): next to 7^32 the coefficients of s^32 and s
+  // fall below Polynomial's relative tolerance, so degree() was 0 and the 32nd power (1025
+  // coefficients, then a 672-degree root search) passed the cap. The cap counts what is stored.
+  EXPECT_EQ(rejected_column("(7^32 +(s^32 + 1*s-3)^ 1)^32"), 26);
+  EXPECT_EQ(rejected_column("(1e30 + s^3)^32"), 13);
   EXPECT_THROW(from_coefficients(std::vector<double>(kMaxImpedanceDegree + 2, 1.0), {1.0}),
                InputError);
   EXPECT_NO_THROW(from_coefficients(std::vector<double>(kMaxImpedanceDegree + 1, 1.0), {1.0}));
