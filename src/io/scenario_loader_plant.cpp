@@ -211,7 +211,7 @@ SerialChainPlant read_serial_chain(const JsonObject& object, const Scenario& sce
   plant.posture.assign(n, 0.0);
   if (object.has("posture")) {
     const JsonObject p(reader, object.require("posture"), object.pointer("posture"),
-                       {"q", "stiffness", "damping"}, "the posture");
+                       {"q", "stiffness", "damping", "form"}, "the posture");
     if (p.has("q")) {
       plant.posture = reader.numbers(p.require("q"), p.pointer("q"));
       if (plant.posture.size() != n) {
@@ -221,6 +221,11 @@ SerialChainPlant read_serial_chain(const JsonObject& object, const Scenario& sce
     }
     plant.posture_stiffness = p.number_or("stiffness", 0.0, NumberRule::NonNegative);
     plant.posture_damping = p.number_or("damping", 0.0, NumberRule::NonNegative);
+    const std::string form = p.string_or("form", "torque");
+    if (form != "torque" && form != "acceleration") {
+      reader.fail(p.pointer("form"), "expected \"torque\" or \"acceleration\", got \"" + form + "\"");
+    }
+    plant.posture_acceleration = form == "acceleration";
   }
   if (object.has("singularity")) {
     const JsonObject g(reader, object.require("singularity"), object.pointer("singularity"),

@@ -72,7 +72,8 @@ InnerLoopResult inner_loop_torque(const SerialChain& chain, const TaskSpace& tas
   const Eigen::VectorXd mu = Lambda * (DinvJt.transpose() * (h + b) - Jdqd);
   tau = J.transpose() * (Lambda * a + mu + F);  // eq. (3) in operational-space form
   if (n > m && (posture.stiffness != 0.0 || posture.damping != 0.0)) {
-    const Eigen::VectorXd tau0 = posture.stiffness * (posture.q0 - q) - posture.damping * qd;
+    Eigen::VectorXd tau0 = posture.stiffness * (posture.q0 - q) - posture.damping * qd;
+    if (posture.acceleration) tau0 = D * tau0 + h + b;
     // N^T tau0 = tau0 - J^T Jbar^T tau0, Jbar^T = Lambda J D^-1
     tau += tau0 - J.transpose() * (Lambda * (DinvJt.transpose() * tau0));
   }

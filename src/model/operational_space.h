@@ -26,10 +26,17 @@ struct TaskSpace {
   int size() const { return static_cast<int>(axes.size()); }
 };
 
+// The null-space posture term N^T tau0 (docs/serial-chain.md, "Inner loop"):
+//   torque form        tau0 = K0 (q0 - q) - B0 qd                    K0 N m/rad, B0 N m s/rad
+//   acceleration form  tau0 = D (K0 (q0 - q) - B0 qd) + C qd + g + B qd   K0 1/s^2, B0 1/s
+// The acceleration form weights the gains by the inertia, so one K0, B0 suit a heavy shoulder
+// and a light wrist alike, and compensates the null space's share of gravity and Coriolis
+// torques, which the torque form leaves to the posture spring.
 struct PostureSpec {
   Eigen::VectorXd q0;  // rad|m per joint, the posture the null space is pulled to
-  double stiffness = 0.0;  // K0, N m/rad (the same for every joint)
-  double damping = 0.0;    // B0, N m s/rad
+  double stiffness = 0.0;  // K0 (the same for every joint)
+  double damping = 0.0;    // B0
+  bool acceleration = false;
 };
 
 struct SingularityGuard {

@@ -76,6 +76,7 @@ SerialChainPlant::SerialChainPlant(const scenario::Scenario& s) : work_(std::mak
   posture_.q0 = Eigen::Map<const Eigen::VectorXd>(spec.posture.data(), n_);
   posture_.stiffness = spec.posture_stiffness;
   posture_.damping = spec.posture_damping;
+  posture_.acceleration = spec.posture_acceleration;
   guard_.manipulability = spec.manipulability_threshold;
   guard_.max_damping = spec.max_damping;
   tool_ = spec.tool;

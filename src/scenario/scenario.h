@@ -242,8 +242,9 @@ struct SerialChainPlant {
   double tool_offset[3] = {0.0, 0.0, 0.0};  // m, tool point in the tip link's frame
   double controller_mass_scale = 1.0;   // the inner loop's model: link inertias times this
   std::vector<double> posture;          // rad|m: IK start and null-space posture q0 (default 0)
-  double posture_stiffness = 0.0;       // N m/rad, null-space posture term
-  double posture_damping = 0.0;         // N m s/rad
+  double posture_stiffness = 0.0;       // N m/rad (form torque) or 1/s^2 (acceleration)
+  double posture_damping = 0.0;         // N m s/rad (torque) or 1/s (acceleration)
+  bool posture_acceleration = false;    // "form": "acceleration" (docs/serial-chain.md)
   double manipulability_threshold = 1e-3;  // below it the pseudo-inverse is damped
   double max_damping = 0.05;               // lambda_max
   ToolSpec tool;

@@ -329,7 +329,8 @@ TEST(OperationalSpace, ExactModelGivesXddEqualsAWithPostureTerm) {
     const TaskSpace task{c.axes};
     const int n = chain->joints(), m = task.size();
     Sampler s;
-    const PostureSpec posture{c.q0, 3.0, 0.5};
+    for (const PostureSpec& posture : {PostureSpec{c.q0, 3.0, 0.5, false},
+                                       PostureSpec{c.q0, 100.0, 20.0, true}})
     for (int k = 0; k < 20; ++k) {
       const VectorXd q = c.q0 + s.vec(n, 0.3), qd = s.vec(n, 1.0);
       const VectorXd a = s.vec(m, 2.0), F = VectorXd::Zero(m);
@@ -344,6 +345,33 @@ TEST(OperationalSpace, ExactModelGivesXddEqualsAWithPostureTerm) {
       for (int i = 0; i < m; ++i) xdd(i) += jd(c.axes[static_cast<std::size_t>(i)]);
       EXPECT_LT((xdd - a).norm(), 1e-9) << c.model.file;
     }
+  }
+}
+
+// The acceleration form, exact model: D qdd + C qd + g + B qd = u gives
+//   qdd = Jbar (a - Jd qd) + N w,   w = K0 (q0 - q) - B0 qd,   N = I - Jbar J
+// (D^-1 N^T D = N): the task gets a, the null space the posture's acceleration w, projected.
+TEST(OperationalSpace, AccelerationPostureGivesTheProjectedAcceleration) {
+  Eigen::VectorXd q0(6);
+  q0 << 0.0, -0.8, -3.0, 0.0, 0.6, 0.0;
+  auto chain = load(kPuma);
+  const TaskSpace task{{0, 1, 2}};
+  const PostureSpec posture{q0, 100.0, 20.0, true};
+  Sampler s;
+  for (int k = 0; k < 20; ++k) {
+    const VectorXd q = q0 + s.vec(6, 0.3), qd = s.vec(6, 1.0), a = s.vec(3, 2.0);
+    VectorXd tau, qdd;
+    inner_loop_torque(*chain, task, q, qd, a, VectorXd::Zero(3), posture, {}, tau);
+    chain->joint_acceleration(q, qd, tau, qdd);
+    MatrixXd D, J;
+    chain->mass_matrix(q, D);
+    task_jacobian(*chain, task, q, J);
+    const MatrixXd DinvJt = D.inverse() * J.transpose();
+    const MatrixXd Jbar = DinvJt * (J * DinvJt).inverse();
+    const VectorXd w = 100.0 * (q0 - q) - 20.0 * qd;
+    const VectorXd expected = Jbar * (a - chain->tool_jacobian_dot_qd(q, qd)) +
+                              (MatrixXd::Identity(6, 6) - Jbar * J) * w;
+    EXPECT_LT((qdd - expected).norm(), 1e-8 * (1.0 + expected.norm()));
   }
 }
 
