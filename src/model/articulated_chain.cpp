@@ -267,8 +267,12 @@ void ArticulatedChain::forward_dynamics(const double* tau, const Eigen::Vector3d
 
 // Composite-rigid-body algorithm (Featherstone Table 6.2).
 void ArticulatedChain::mass_matrix(Eigen::MatrixXd& D) const {
+  D.resize(joints(), joints());
+  mass_matrix(Eigen::Ref<Eigen::MatrixXd>(D));
+}
+
+void ArticulatedChain::mass_matrix(Eigen::Ref<Eigen::MatrixXd> D) const {
   const int n = joints();
-  D.resize(n, n);
   for (const Body& b : bodies_) b.IA = b.I;
   for (int i = n - 1; i > 0; --i) {
     bodies_[static_cast<std::size_t>(i - 1)].IA += bodies_[static_cast<std::size_t>(i)].IA;
@@ -301,8 +305,12 @@ void ArticulatedChain::bias_torque(double* h) const {
 
 // Column i: the velocity of the tool point for qd_i = 1, S_lin + S_ang x x.
 void ArticulatedChain::tool_jacobian(Eigen::MatrixXd& J) const {
+  J.resize(3, joints());
+  tool_jacobian(Eigen::Ref<Eigen::MatrixXd>(J));
+}
+
+void ArticulatedChain::tool_jacobian(Eigen::Ref<Eigen::MatrixXd> J) const {
   const int n = joints();
-  J.resize(3, n);
   for (int i = 0; i < n; ++i) {
     const Vector6d& S = bodies_[static_cast<std::size_t>(i)].S;
     J.col(i) = S.tail<3>() + S.head<3>().cross(tool_x_);

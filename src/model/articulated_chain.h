@@ -59,10 +59,13 @@ class ArticulatedChain {
   // the arm at the tool point. After kinematics(q, qd).
   void forward_dynamics(const double* tau, const Eigen::Vector3d& f, double* qdd) const;
 
-  // After kinematics(q, qd):
-  void mass_matrix(Eigen::MatrixXd& D) const;      // n x n
-  void bias_torque(double* h) const;               // C qd + g
-  void tool_jacobian(Eigen::MatrixXd& J) const;    // 3 x n
+  // After kinematics(q, qd). The Ref forms write into a matrix already sized n x n (3 x n),
+  // which may be of fixed maximum size: the inner loop allocates nothing per sample.
+  void mass_matrix(Eigen::Ref<Eigen::MatrixXd> D) const;    // n x n
+  void mass_matrix(Eigen::MatrixXd& D) const;               // resized to n x n
+  void bias_torque(double* h) const;                        // C qd + g
+  void tool_jacobian(Eigen::Ref<Eigen::MatrixXd> J) const;  // 3 x n
+  void tool_jacobian(Eigen::MatrixXd& J) const;             // resized to 3 x n
   Eigen::Vector3d tool_jacobian_dot_qd() const;    // m/s^2 (after bias_torque)
 
  private:

@@ -35,49 +35,102 @@ Eigen::MatrixXd task_inertia(const SerialChain& chain, const TaskSpace& task,
   return lu.inverse();
 }
 
+namespace {
+
+constexpr int kMaxFixedJoints = 12;
+
+// The inner loop's matrices for N joints and M task axes. Fixed N and M (the shipped arms:
+// 2/2, 3/2, 6/3, and 7/3) unroll every product and factorisation; Dynamic with a fixed
+// maximum keeps any other chain up to kMaxFixedJoints off the heap; MaxN Dynamic takes any n.
+template <int N, int M, int MaxN = (N == Eigen::Dynamic ? kMaxFixedJoints : N)>
+struct InnerLoop {
+  static constexpr int MaxM = M == Eigen::Dynamic ? 3 : M;
+  using Square = Eigen::Matrix<double, N, N, 0, MaxN, MaxN>;
+  using Task = Eigen::Matrix<double, M, M, 0, MaxM, MaxM>;
+  using TaskByJoint = Eigen::Matrix<double, M, N, 0, MaxM, MaxN>;
+  using ThreeByJoint = Eigen::Matrix<double, 3, N, 0, 3, MaxN>;
+  using JointByTask = Eigen::Matrix<double, N, M, 0, MaxN, MaxM>;
+  using Joint = Eigen::Matrix<double, N, 1, 0, MaxN, 1>;
+  using TaskVector = Eigen::Matrix<double, M, 1, 0, MaxM, 1>;
+
+  // (J D^-1 J^T + lambda^2 I)^-1: a closed-form inverse for a fixed 2 x 2 or 3 x 3
+  static Task inverse(const Task& JDJ) {
+    if constexpr (M == Eigen::Dynamic) {
+      return JDJ.ldlt().solve(Task::Identity(JDJ.rows(), JDJ.cols()));
+    } else {
+      return JDJ.inverse();
+    }
+  }
+
+  static InnerLoopResult torque(const SerialChain& chain, const TaskSpace& task,
+                                const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                const Eigen::VectorXd& a, const Eigen::VectorXd& F,
+                                const PostureSpec& posture, const SingularityGuard& guard,
+                                Eigen::VectorXd& tau) {
+    const int n = chain.joints(), m = task.size();
+    // D, C qd + g, J and Jd qd from one forward sweep of our recursive dynamics (tested
+    // against KDL's solvers in tests/model/articulated_chain_test.cpp)
+    const ArticulatedChain& dyn = chain.recursive();
+    dyn.kinematics(q.data(), qd.data());
+    Square D(n, n);
+    ThreeByJoint J3(3, n);
+    TaskByJoint J(m, n);
+    Joint h(n), b(n);
+    dyn.mass_matrix(D);
+    dyn.bias_torque(h.data());
+    for (int i = 0; i < n; ++i) {
+      b(i) = chain.joint_info()[static_cast<std::size_t>(i)].damping * qd(i);
+    }
+    dyn.tool_jacobian(J3);
+    const Eigen::Vector3d jd3 = dyn.tool_jacobian_dot_qd();
+    TaskVector Jdqd(m);
+    for (int i = 0; i < m; ++i) {
+      J.row(i) = J3.row(task.axes[static_cast<std::size_t>(i)]);
+      Jdqd(i) = jd3(task.axes[static_cast<std::size_t>(i)]);
+    }
+
+    InnerLoopResult out;
+    const Task JJt = J * J.transpose();
+    out.manipulability = std::sqrt(std::max(0.0, JJt.determinant()));
+    if (out.manipulability < guard.manipulability) {
+      const double r = out.manipulability / guard.manipulability;
+      out.damping = guard.max_damping * std::sqrt(1.0 - r * r);
+    }
+    const Eigen::LDLT<Square> Dl(D);
+    const JointByTask DinvJt = Dl.solve(J.transpose());  // D^-1 J^T, n x m
+    Task JDJ = J * DinvJt;
+    JDJ.diagonal().array() += out.damping * out.damping;
+    const Task Lambda = inverse(JDJ);
+    const TaskVector mu = Lambda * (DinvJt.transpose() * (h + b) - Jdqd);
+    Joint u = J.transpose() * (Lambda * a + mu + F);  // eq. (3) in operational-space form
+    if (n > m && (posture.stiffness != 0.0 || posture.damping != 0.0)) {
+      Joint tau0 = posture.stiffness * (posture.q0 - q) - posture.damping * qd;
+      if (posture.acceleration) tau0 = D * tau0 + h + b;
+      // N^T tau0 = tau0 - J^T Jbar^T tau0, Jbar^T = Lambda J D^-1
+      u += tau0 - J.transpose() * (Lambda * (DinvJt.transpose() * tau0));
+    }
+    tau = u;  // no allocation when tau already has n entries
+    return out;
+  }
+};
+
+}  // namespace
+
 InnerLoopResult inner_loop_torque(const SerialChain& chain, const TaskSpace& task,
                                   const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                   const Eigen::VectorXd& a, const Eigen::VectorXd& F,
                                   const PostureSpec& posture, const SingularityGuard& guard,
                                   Eigen::VectorXd& tau) {
+  constexpr int X = Eigen::Dynamic;
   const int n = chain.joints(), m = task.size();
-  // D, C qd + g, J and Jd qd from one forward sweep of our recursive dynamics (tested
-  // against KDL's solvers in tests/model/articulated_chain_test.cpp)
-  const ArticulatedChain& dyn = chain.recursive();
-  dyn.kinematics(q.data(), qd.data());
-  Eigen::MatrixXd D, J3, J(m, n);
-  Eigen::VectorXd h(n), b;
-  dyn.mass_matrix(D);
-  dyn.bias_torque(h.data());
-  chain.damping_torque(qd, b);
-  dyn.tool_jacobian(J3);
-  const Eigen::Vector3d jd3 = dyn.tool_jacobian_dot_qd();
-  Eigen::VectorXd Jdqd(m);
-  for (int i = 0; i < m; ++i) {
-    J.row(i) = J3.row(task.axes[static_cast<std::size_t>(i)]);
-    Jdqd(i) = jd3(task.axes[static_cast<std::size_t>(i)]);
+  if (n == 6 && m == 3) return InnerLoop<6, 3>::torque(chain, task, q, qd, a, F, posture, guard, tau);
+  if (n == 7 && m == 3) return InnerLoop<7, 3>::torque(chain, task, q, qd, a, F, posture, guard, tau);
+  if (n == 3 && m == 2) return InnerLoop<3, 2>::torque(chain, task, q, qd, a, F, posture, guard, tau);
+  if (n == 2 && m == 2) return InnerLoop<2, 2>::torque(chain, task, q, qd, a, F, posture, guard, tau);
+  if (n <= kMaxFixedJoints) {
+    return InnerLoop<X, X>::torque(chain, task, q, qd, a, F, posture, guard, tau);
   }
-
-  InnerLoopResult out;
-  out.manipulability = std::sqrt(std::max(0.0, (J * J.transpose()).determinant()));
-  if (out.manipulability < guard.manipulability) {
-    const double r = out.manipulability / guard.manipulability;
-    out.damping = guard.max_damping * std::sqrt(1.0 - r * r);
-  }
-  const Eigen::LDLT<Eigen::MatrixXd> Dl(D);
-  const Eigen::MatrixXd DinvJt = Dl.solve(J.transpose());  // D^-1 J^T, n x m
-  Eigen::MatrixXd JDJ = J * DinvJt;
-  JDJ.diagonal().array() += out.damping * out.damping;
-  const Eigen::MatrixXd Lambda = JDJ.ldlt().solve(Eigen::MatrixXd::Identity(m, m));
-  const Eigen::VectorXd mu = Lambda * (DinvJt.transpose() * (h + b) - Jdqd);
-  tau = J.transpose() * (Lambda * a + mu + F);  // eq. (3) in operational-space form
-  if (n > m && (posture.stiffness != 0.0 || posture.damping != 0.0)) {
-    Eigen::VectorXd tau0 = posture.stiffness * (posture.q0 - q) - posture.damping * qd;
-    if (posture.acceleration) tau0 = D * tau0 + h + b;
-    // N^T tau0 = tau0 - J^T Jbar^T tau0, Jbar^T = Lambda J D^-1
-    tau += tau0 - J.transpose() * (Lambda * (DinvJt.transpose() * tau0));
-  }
-  return out;
+  return InnerLoop<X, X, X>::torque(chain, task, q, qd, a, F, posture, guard, tau);
 }
 
 Eigen::VectorXd inverse_kinematics(const SerialChain& chain, const TaskSpace& task,

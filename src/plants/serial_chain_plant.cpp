@@ -13,7 +13,7 @@
 namespace hic::sim {
 
 struct SerialChainPlant::Work {
-  mutable Eigen::VectorXd q, qd, qdd, tau, x, v;
+  mutable Eigen::VectorXd q, qd, qdd, tau, x, v, u;
   mutable Eigen::MatrixXd J;
 };
 
@@ -68,8 +68,12 @@ SerialChainPlant::SerialChainPlant(const scenario::Scenario& s) : work_(std::mak
   joints_ = description.joints;
   chain_ = std::make_unique<model::SerialChain>(description, vec3(spec.gravity),
                                                 vec3(spec.tool_offset));
-  controller_ = std::make_unique<model::SerialChain>(
-      scaled(description, spec.controller_mass_scale), vec3(spec.gravity), vec3(spec.tool_offset));
+  // The exact model (scale 1) is the plant's own chain: the sensors' sweep at the sample is
+  // then the inner loop's too (ArticulatedChain caches the last state's sweep).
+  if (spec.controller_mass_scale != 1.0) {
+    controller_ = std::make_unique<model::SerialChain>(scaled(description, spec.controller_mass_scale),
+                                                       vec3(spec.gravity), vec3(spec.tool_offset));
+  }
   n_ = chain_->joints();
   task_.axes = spec.task_axes;
   m_ = task_.size();
@@ -96,6 +100,7 @@ SerialChainPlant::SerialChainPlant(const scenario::Scenario& s) : work_(std::mak
   work_->qd.resize(n_);
   work_->qdd.resize(n_);
   work_->tau.resize(n_);
+  work_->u.resize(n_);
   work_->x.resize(m_);
   work_->v.resize(m_);
   std::vector<double> y(static_cast<std::size_t>(state_size()));
@@ -286,10 +291,10 @@ void SerialChainPlant::measure(double, const double* y, Sensors& out) const {
 void SerialChainPlant::actuate(double, const double* y, const double* a, const Sensors& measured) {
   const Eigen::Map<const Eigen::VectorXd> q(y, n_), qd(y + n_, n_);
   const Eigen::Map<const Eigen::VectorXd> av(a, m_), F(measured.F.data(), m_);
-  Eigen::VectorXd u;
+  Eigen::VectorXd& u = work_->u;  // sized once: no allocation per sample
   // u = J^T (Lambda a + mu + F) + N^T tau_posture with the controller's model      (eq. 3)
   const model::InnerLoopResult r =
-      model::inner_loop_torque(*controller_, task_, q, qd, av, F, posture_, guard_, u);
+      model::inner_loop_torque(controller_model(), task_, q, qd, av, F, posture_, guard_, u);
   if (!u.allFinite()) throw PlantFailure("the inner loop (eq. 3) gave a non-finite torque");
   if (r.damping > 0.0) {
     ++damped_samples_;

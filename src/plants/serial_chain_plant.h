@@ -63,7 +63,9 @@ class SerialChainPlant final : public ControlledPlant {
 
   std::string file_;  // the scenario's, for errors
   int n_ = 0, m_ = 0;
-  std::unique_ptr<model::SerialChain> chain_, controller_;
+  std::unique_ptr<model::SerialChain> chain_;
+  std::unique_ptr<model::SerialChain> controller_;  // the inner loop's model; null: chain_'s
+  const model::SerialChain& controller_model() const { return controller_ ? *controller_ : *chain_; }
   model::TaskSpace task_;
   model::PostureSpec posture_;
   model::SingularityGuard guard_;
