@@ -1,6 +1,7 @@
 // Simulation speed (docs/performance.md): simulated seconds per wall second ("realtime_x")
 // and wall time per controller sample ("per_sample"), for the one-DOF Fig. 5 and Fig. 6
-// scenarios and the peg-in-the-hole task, per integration method (solver.method replaced;
+// scenarios, the peg-in-the-hole task and the PUMA press (bench/puma_table_press.json), per
+// integration method (solver.method replaced;
 // "scenario" is the file's own choice), with no trace and with the trace written to a
 // temporary CSV file through io::TraceWriter (as `hic-sim run -o FILE` does).
 //   build/bench/hic_bench --benchmark_filter='fig5/auto'
@@ -76,6 +77,8 @@ int main(int argc, char** argv) {
        {"scenario", "auto", "exact_zoh", "erk", "erk_arkode", "adams", "adams_continued", "bdf"}},
       {"peg_in_hole", "scenarios/peg_in_hole.json",
        {"scenario", "auto", "erk", "erk_arkode", "adams", "adams_continued", "bdf"}},
+      // issue 15: the 6-joint PUMA pressing on a table at 1 kHz for 5 s
+      {"puma_table_press", "bench/puma_table_press.json", {"scenario", "erk", "adams"}},
   };
   for (const Case& c : cases) {
     for (const std::string& method : c.methods) {

@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <bit>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -92,6 +93,7 @@ TraceWriter::TraceWriter(std::string path, std::vector<std::string> columns,
       buffer_(std::make_unique<char[]>(kBufferSize)) {
   check_columns(columns_);
   last_stage_.reserve(256);
+  last_numbers_.resize(columns_.size());
   if (path_ == kStdout) {
     fd_ = STDOUT_FILENO;
   } else {
@@ -183,14 +185,23 @@ void TraceWriter::row(double t, std::string_view stage, const double* values) {
     check_stage(stage);
     last_stage_.assign(stage);
   }
-  put_number(t);
-  put_char(',');
-  put(stage);
-  for (std::size_t i = 0; i < columns_.size(); ++i) {
-    put_char(',');
-    put_number(values[i]);
+  // Room for the longest row this stage can give, made once: the numbers then go straight
+  // into the buffer, with no check per number.
+  const std::size_t room = kMaxNumber + 1 + stage.size() + columns_.size() * (1 + kMaxNumber) + 1;
+  if (kBufferSize - used_ < room) flush();
+  if (room > kBufferSize) {
+    throw std::logic_error("TraceWriter: a row longer than the buffer");  // stage names are bounded
   }
-  put_char('\n');
+  char* p = write_number(buffer_.get() + used_, t);
+  *p++ = ',';
+  std::memcpy(p, stage.data(), stage.size());
+  p += stage.size();
+  for (std::size_t i = 0; i < columns_.size(); ++i) {
+    *p++ = ',';
+    p = write_column(p, i, values[i]);
+  }
+  *p++ = '\n';
+  used_ = static_cast<std::size_t>(p - buffer_.get());
   ++rows_;
 }
 
@@ -213,17 +224,28 @@ void TraceWriter::put(std::string_view text) {
   used_ += text.size();
 }
 
-void TraceWriter::put_char(char c) {
-  if (used_ == kBufferSize) flush();
-  buffer_[used_++] = c;
+// At most kMaxNumber characters at p; returns the end.
+char* TraceWriter::write_number(char* p, double value) {
+  if (std::isnan(value)) {  // never "-nan": the sign of a NaN means nothing
+    std::memcpy(p, "nan", 3);
+    return p + 3;
+  }
+  return std::to_chars(p, p + kMaxNumber, value).ptr;  // shortest round trip
 }
 
-void TraceWriter::put_number(double value) {
-  if (std::isnan(value)) return put("nan");  // never "-nan": the sign of a NaN means nothing
-  if (kBufferSize - used_ < kMaxNumber) flush();
-  char* first = buffer_.get() + used_;
-  const auto result = std::to_chars(first, first + kMaxNumber, value);  // shortest round trip
-  used_ += static_cast<std::size_t>(result.ptr - first);
+char* TraceWriter::write_column(char* p, std::size_t column, double value) {
+  LastNumber& last = last_numbers_[column];
+  const auto bits = std::bit_cast<std::uint64_t>(value);
+  // Whole kLongestNumber-byte copies (a few moves, no call): the row's room covers them.
+  if (last.length != 0 && last.bits == bits) {
+    std::memcpy(p, last.text, kLongestNumber);
+    return p + last.length;
+  }
+  char* const end = write_number(p, value);
+  last.bits = bits;
+  last.length = static_cast<std::uint8_t>(end - p);
+  std::memcpy(last.text, p, kLongestNumber);
+  return end;
 }
 
 void TraceWriter::flush() {

@@ -28,6 +28,7 @@
 // system's reason (strerror), e.g. EFBIG under a file-size limit (with SIGXFSZ ignored, as
 // the CLI does).
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -88,8 +89,8 @@ class TraceWriter {
   enum class State { Open, Finished, Incomplete };
 
   void put(std::string_view text);
-  void put_number(double value);
-  void put_char(char c);
+  static char* write_number(char* p, double value);
+  char* write_column(char* p, std::size_t column, double value);
   void check_stage(std::string_view stage);
   void flush();
   void close_file();
@@ -110,6 +111,15 @@ class TraceWriter {
   std::size_t used_ = 0;
   std::size_t rows_ = 0;
   std::string last_stage_;  // the last row's, checked (256 bytes reserved)
+  // Per column, the last row's value and its text: a value equal to the row above (a held
+  // command, a settled position: about 40 % of a PUMA press trace's numbers) is copied, not
+  // formatted again. Same bytes either way.
+  struct LastNumber {
+    std::uint64_t bits = 0;
+    std::uint8_t length = 0;  // 0: none yet
+    char text[kLongestNumber];
+  };
+  std::vector<LastNumber> last_numbers_;
 };
 
 }  // namespace hic::io

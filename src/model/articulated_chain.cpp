@@ -46,7 +46,7 @@ Eigen::Matrix3d inertia_about_com(const KDL::RigidBodyInertia& I) {
 }
 
 // v x m for motion vectors (Featherstone eq. 2.31)
-Vector6d cross_motion(const Vector6d& v, const Vector6d& m) {
+[[gnu::always_inline]] inline Vector6d cross_motion(const Vector6d& v, const Vector6d& m) {
   Vector6d out;
   out.head<3>() = v.head<3>().cross(m.head<3>());
   out.tail<3>() = v.head<3>().cross(m.tail<3>()) + v.tail<3>().cross(m.head<3>());
@@ -54,7 +54,7 @@ Vector6d cross_motion(const Vector6d& v, const Vector6d& m) {
 }
 
 // v x* f for force vectors (eq. 2.32)
-Vector6d cross_force(const Vector6d& v, const Vector6d& f) {
+[[gnu::always_inline]] inline Vector6d cross_force(const Vector6d& v, const Vector6d& f) {
   Vector6d out;
   out.head<3>() = v.head<3>().cross(f.head<3>()) + v.tail<3>().cross(f.tail<3>());
   out.tail<3>() = v.head<3>().cross(f.tail<3>());
@@ -64,7 +64,7 @@ Vector6d cross_force(const Vector6d& v, const Vector6d& f) {
 // The spatial inertia in the base frame about its origin of a body of mass m with centre of
 // mass c and rotational inertia Ic about it (both in the base frame):
 // [Ic - m [c]x [c]x, m [c]x; -m [c]x, m 1] (Featherstone eq. 2.63).
-Matrix6d spatial_inertia(double m, const Eigen::Vector3d& c, const Eigen::Matrix3d& Ic) {
+[[gnu::always_inline]] inline Matrix6d spatial_inertia(double m, const Eigen::Vector3d& c, const Eigen::Matrix3d& Ic) {
   const Eigen::Matrix3d C = skew(c);
   Matrix6d M;
   // [c]x [c]x = c c^T - |c|^2 1
@@ -180,6 +180,7 @@ void ArticulatedChain::kinematics(const double* q, const double* qd) const {
     return;  // every per-state quantity below is already that of (q, qd)
   }
   swept_.resize(2 * n);
+  articulated_ = false;
   std::copy(q, q + n, swept_.begin());
   std::copy(qd, qd + n, swept_.begin() + static_cast<std::ptrdiff_t>(n));
   Eigen::Matrix3d R0 = Eigen::Matrix3d::Identity();  // the previous body's joint frame
@@ -229,30 +230,43 @@ void ArticulatedChain::kinematics(const double* q, const double* qd) const {
 }
 
 // Articulated-body algorithm (Featherstone Table 7.1) in the base frame, the base
-// accelerating at -g so that gravity needs no force of its own.
+// accelerating at -g so that gravity needs no force of its own. Its inertia part (IA, U, d,
+// Ia c and the velocity-product forces v x* I v) depends on the state alone and is kept until
+// the next sweep: the integrator's first stage after a sample is at the state of the step's
+// last stage, with only the torque new.
+void ArticulatedChain::articulated_inertias() const {
+  const int n = joints();
+  for (int i = n - 1; i >= 0; --i) {
+    const Body& b = bodies_[static_cast<std::size_t>(i)];
+    b.pv = cross_force(b.v, b.I * b.v);
+    if (i == n - 1) b.IA = b.I;
+    b.U.noalias() = b.IA * b.S;
+    b.d = b.S.dot(b.U);
+    if (i == 0) break;
+    b.IA.noalias() -= b.U * (b.U.transpose() / b.d);  // Ia, what body i passes on
+    b.Iac.noalias() = b.IA * b.c;
+    const Body& parent = bodies_[static_cast<std::size_t>(i - 1)];
+    parent.IA = parent.I + b.IA;
+  }
+  articulated_ = true;
+}
+
 void ArticulatedChain::forward_dynamics(const double* tau, const Eigen::Vector3d& f,
                                         double* qdd) const {
+  if (!articulated_) articulated_inertias();
   const int n = joints();
-  // Each body's articulated inertia and bias force are its own plus what its child passes on;
-  // the child sets them (no separate initialising pass).
   for (int i = n - 1; i >= 0; --i) {
     const Body& b = bodies_[static_cast<std::size_t>(i)];
     if (i == n - 1) {
-      b.IA = b.I;
-      b.pA = cross_force(b.v, b.I * b.v);
+      b.pA = b.pv;
       // the force on the arm at the tool point as a spatial force (x x f, f)
       b.pA.head<3>() -= tool_x_.cross(f);
       b.pA.tail<3>() -= f;
     }
-    b.U.noalias() = b.IA * b.S;
-    b.d = b.S.dot(b.U);
     b.u = tau[i] - b.damping * b.qd - b.S.dot(b.pA);
     if (i == 0) break;
     const Body& parent = bodies_[static_cast<std::size_t>(i - 1)];
-    b.IA.noalias() -= b.U * (b.U.transpose() / b.d);  // Ia, what body i passes on
-    parent.IA = parent.I + b.IA;
-    parent.pA = cross_force(parent.v, parent.I * parent.v) +
-                (b.pA + b.IA * b.c + b.U * (b.u / b.d));
+    parent.pA = parent.pv + b.pA + b.Iac + b.U * (b.u / b.d);
   }
   Vector6d a_parent;
   a_parent << 0.0, 0.0, 0.0, -gravity_;
@@ -273,13 +287,13 @@ void ArticulatedChain::mass_matrix(Eigen::MatrixXd& D) const {
 
 void ArticulatedChain::mass_matrix(Eigen::Ref<Eigen::MatrixXd> D) const {
   const int n = joints();
-  for (const Body& b : bodies_) b.IA = b.I;
+  for (const Body& b : bodies_) b.IC = b.I;
   for (int i = n - 1; i > 0; --i) {
-    bodies_[static_cast<std::size_t>(i - 1)].IA += bodies_[static_cast<std::size_t>(i)].IA;
+    bodies_[static_cast<std::size_t>(i - 1)].IC += bodies_[static_cast<std::size_t>(i)].IC;
   }
   for (int i = 0; i < n; ++i) {
     const Body& b = bodies_[static_cast<std::size_t>(i)];
-    const Vector6d F = b.IA * b.S;
+    const Vector6d F = b.IC * b.S;
     for (int j = i; j >= 0; --j) {
       D(i, j) = D(j, i) = bodies_[static_cast<std::size_t>(j)].S.dot(F);
     }

@@ -90,7 +90,10 @@ class ArticulatedChain {
     mutable Matrix6d I = Matrix6d::Zero();  // spatial inertia
     mutable double qd = 0.0;
     // per call work
-    mutable Matrix6d IA = Matrix6d::Zero();  // articulated (or composite) inertia
+    mutable Matrix6d IA = Matrix6d::Zero();  // articulated inertia (Ia once passed on)
+    mutable Matrix6d IC = Matrix6d::Zero();  // composite inertia (mass_matrix)
+    mutable Vector6d pv = Vector6d::Zero();  // v x* I v
+    mutable Vector6d Iac = Vector6d::Zero();  // Ia c, what body i passes on with Ia
     mutable Vector6d pA = Vector6d::Zero(), U = Vector6d::Zero();
     mutable Vector6d a = Vector6d::Zero(), f = Vector6d::Zero();
     mutable double d = 0.0, u = 0.0;
@@ -100,6 +103,8 @@ class ArticulatedChain {
   Eigen::Vector3d tool_r_;  // tool point in the last joint frame
   mutable Eigen::Vector3d tool_x_ = Eigen::Vector3d::Zero(), tool_v_ = Eigen::Vector3d::Zero();
   mutable std::vector<double> swept_;  // (q, qd) of the last sweep; empty: none yet
+  mutable bool articulated_ = false;   // the inertia part of forward_dynamics is of swept_
+  void articulated_inertias() const;
 };
 
 }  // namespace hic::model

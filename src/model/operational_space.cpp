@@ -62,6 +62,39 @@ struct InnerLoop {
     }
   }
 
+  // X = D^-1 B by Cholesky (D = L L^T, the mass matrix is symmetric positive definite), in
+  // plain loops: at n = 6 and m = 3 about a tenth of Eigen's LDLT with a matrix right-hand side
+  // (which goes through its blocked triangular solver). False when D is not positive definite.
+  static bool cholesky_solve(const Square& D, const JointByTask& B, JointByTask& X) {
+    const int n = static_cast<int>(D.rows()), m = static_cast<int>(B.cols());
+    Square L(n, n);
+    for (int j = 0; j < n; ++j) {
+      double d = D(j, j);
+      for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k);
+      if (!(d > 0.0)) return false;
+      L(j, j) = std::sqrt(d);
+      for (int i = j + 1; i < n; ++i) {
+        double v = D(i, j);
+        for (int k = 0; k < j; ++k) v -= L(i, k) * L(j, k);
+        L(i, j) = v / L(j, j);
+      }
+    }
+    X = B;
+    for (int c = 0; c < m; ++c) {
+      for (int i = 0; i < n; ++i) {  // L y = b
+        double v = X(i, c);
+        for (int k = 0; k < i; ++k) v -= L(i, k) * X(k, c);
+        X(i, c) = v / L(i, i);
+      }
+      for (int i = n - 1; i >= 0; --i) {  // L^T x = y
+        double v = X(i, c);
+        for (int k = i + 1; k < n; ++k) v -= L(k, i) * X(k, c);
+        X(i, c) = v / L(i, i);
+      }
+    }
+    return true;
+  }
+
   static InnerLoopResult torque(const SerialChain& chain, const TaskSpace& task,
                                 const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                 const Eigen::VectorXd& a, const Eigen::VectorXd& F,
@@ -96,8 +129,8 @@ struct InnerLoop {
       const double r = out.manipulability / guard.manipulability;
       out.damping = guard.max_damping * std::sqrt(1.0 - r * r);
     }
-    const Eigen::LDLT<Square> Dl(D);
-    const JointByTask DinvJt = Dl.solve(J.transpose());  // D^-1 J^T, n x m
+    JointByTask DinvJt(n, m);  // D^-1 J^T
+    if (!cholesky_solve(D, J.transpose(), DinvJt)) DinvJt = Eigen::LDLT<Square>(D).solve(J.transpose());
     Task JDJ = J * DinvJt;
     JDJ.diagonal().array() += out.damping * out.damping;
     const Task Lambda = inverse(JDJ);

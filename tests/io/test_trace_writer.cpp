@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <bit>
 #include <charconv>
 #include <cmath>
@@ -154,6 +155,35 @@ TEST_F(TraceWriterTest, NumbersAreShortestAndSpecialValuesSpelledOut) {
     writer.finish();
   }
   EXPECT_EQ(slurp(file("s.csv")), "t,stage,a,b,c,d\n0.1,s,inf,-inf,nan,1e-05\n");
+}
+
+// A value equal to the row above is copied from its text, not formatted again: the bytes must
+// be those of formatting it, for repeats of long and short numbers, 0 after -0 (equal, but
+// not the same bits), NaNs of either sign, and a value that returns after a change.
+TEST_F(TraceWriterTest, RepeatedValuesGiveTheSameBytesAsFormatting) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<std::array<double, 3>> rows = {
+      {0.1234567890123456, -0.0, nan},  {0.1234567890123456, 0.0, -nan},
+      {0.1234567890123456, 0.0, nan},   {-2.2250738585072014e-308, 0.0, 1.0},
+      {0.1234567890123456, -0.0, 1.0},  {0.1234567890123456, -0.0, 1.0}};
+  std::string expected = "t,stage,a,b,c\n";
+  {
+    TraceWriter writer(file("r.csv"), {"a", "b", "c"});
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      writer.row(0.5, "s", rows[r].data());
+      expected += "0.5,s";
+      for (const double v : rows[r]) {
+        char text[64];
+        const auto end = std::isnan(v) ? std::strcpy(text, "nan") + 3 : std::to_chars(text, text + 64, v).ptr;
+        expected += "," + std::string(text, end);
+      }
+      expected += "\n";
+    }
+    writer.finish();
+  }
+  EXPECT_EQ(slurp(file("r.csv")), expected);
+  EXPECT_NE(expected.find(",-0,"), std::string::npos);  // the -0 rows kept their sign
+  EXPECT_NE(expected.find(",0,"), std::string::npos);
 }
 
 TEST_F(TraceWriterTest, NothingUnderTheFinalNameUntilFinish) {
