@@ -62,18 +62,33 @@ Eigen::Matrix3d inertia_about_com(const KDL::RigidBodyInertia& I) {
 }
 
 // The spatial inertia in the base frame about its origin of a body of mass m with centre of
-// mass c and rotational inertia Ic about it (both in the base frame):
-// [Ic - m [c]x [c]x, m [c]x; -m [c]x, m 1] (Featherstone eq. 2.63).
-[[gnu::always_inline]] inline Matrix6d spatial_inertia(double m, const Eigen::Vector3d& c, const Eigen::Matrix3d& Ic) {
-  const Eigen::Matrix3d C = skew(c);
-  Matrix6d M;
+// mass c and rotational inertia Ic about it (both in the base frame), written into M:
+// [Ic - m [c]x [c]x, m [c]x; -m [c]x, m 1] (Featherstone eq. 2.63). The constant m 1 block
+// and the zero diagonals of the skew blocks are left as the constructor set them.
+[[gnu::always_inline]] inline void set_spatial_inertia(double m, const Eigen::Vector3d& c,
+                                                       const Eigen::Matrix3d& Ic, Matrix6d& M,
+                                                       Eigen::Vector3d& h) {
+  h = m * c;
   // [c]x [c]x = c c^T - |c|^2 1
-  M.topLeftCorner<3, 3>() = Ic - m * (c * c.transpose());
-  M.topLeftCorner<3, 3>().diagonal().array() += m * c.squaredNorm();
-  M.topRightCorner<3, 3>() = m * C;
-  M.bottomLeftCorner<3, 3>() = -m * C;
-  M.bottomRightCorner<3, 3>() = m * Eigen::Matrix3d::Identity();
-  return M;
+  M.topLeftCorner<3, 3>().noalias() = Ic - h * c.transpose();
+  M.topLeftCorner<3, 3>().diagonal().array() += h.dot(c);
+  M(0, 4) = -h.z();
+  M(0, 5) = h.y();
+  M(1, 3) = h.z();
+  M(1, 5) = -h.x();
+  M(2, 3) = -h.y();
+  M(2, 4) = h.x();
+  M.bottomLeftCorner<3, 3>() = M.topRightCorner<3, 3>().transpose();  // -[h]x = [h]x^T
+}
+
+// I v by I's blocks [Io, [h]x; -[h]x, m 1] instead of the dense 6 x 6 product.
+[[gnu::always_inline]] inline Vector6d inertia_times(const Matrix6d& I, const Eigen::Vector3d& h,
+                                                     double m, const Vector6d& v) {
+  Vector6d out;
+  out.head<3>().noalias() = I.topLeftCorner<3, 3>() * v.head<3>();
+  out.head<3>() += h.cross(v.tail<3>());
+  out.tail<3>() = m * v.tail<3>() - h.cross(v.head<3>());
+  return out;
 }
 
 // Rotation by angle q about the unit axis a (Rodrigues).
@@ -153,6 +168,7 @@ ArticulatedChain::ArticulatedChain(const KDL::Chain& chain, const std::vector<do
     bodies_[i].mass = inertia[i].getMass();
     bodies_[i].com = to_eigen(inertia[i].getCOG());
     bodies_[i].Ic = inertia_about_com(inertia[i]);
+    bodies_[i].I.bottomRightCorner<3, 3>() = bodies_[i].mass * Eigen::Matrix3d::Identity();
   }
   tool_r_ = to_eigen(acc.p);
   // The sweep works in each body's joint frame J = pre joint(q) (before the tip offset): the
@@ -211,18 +227,21 @@ void ArticulatedChain::kinematics(const double* q, const double* qd) const {
     b.R0 = R0;
     b.p0 = p0;
     if (b.prismatic) {
-      b.S << 0.0, 0.0, 0.0, axis;
+      b.S.head<3>().setZero();
+      b.S.tail<3>() = axis;
     } else {
-      b.S << axis, p0.cross(axis);  // the axis passes through the joint frame's origin
+      b.S.head<3>() = axis;
+      b.S.tail<3>() = p0.cross(axis);  // the axis passes through the joint frame's origin
     }
     b.qd = qd[i];
     const Vector6d vj = b.S * qd[i];
     b.v = v_parent + vj;
     b.c = cross_motion(b.v, vj);
     v_parent = b.v;
-    Eigen::Matrix3d Ic;
-    Ic.noalias() = R0 * b.Ic * R0.transpose();
-    b.I = spatial_inertia(b.mass, p0 + R0 * b.com, Ic);
+    Eigen::Matrix3d RI, Ic;
+    RI.noalias() = R0 * b.Ic;
+    Ic.noalias() = RI * R0.transpose();
+    set_spatial_inertia(b.mass, p0 + R0 * b.com, Ic, b.I, b.h);
   }
   const Body& last = bodies_.back();
   tool_x_ = last.p0 + last.R0 * tool_r_;
@@ -238,12 +257,12 @@ void ArticulatedChain::articulated_inertias() const {
   const int n = joints();
   for (int i = n - 1; i >= 0; --i) {
     const Body& b = bodies_[static_cast<std::size_t>(i)];
-    b.pv = cross_force(b.v, b.I * b.v);
+    b.pv = cross_force(b.v, inertia_times(b.I, b.h, b.mass, b.v));
     if (i == n - 1) b.IA = b.I;
     b.U.noalias() = b.IA * b.S;
     b.d = b.S.dot(b.U);
     if (i == 0) break;
-    b.IA.noalias() -= b.U * (b.U.transpose() / b.d);  // Ia, what body i passes on
+    b.IA.noalias() -= (b.U * (1.0 / b.d)) * b.U.transpose();  // Ia, what body i passes on
     b.Iac.noalias() = b.IA * b.c;
     const Body& parent = bodies_[static_cast<std::size_t>(i - 1)];
     parent.IA = parent.I + b.IA;
@@ -269,7 +288,8 @@ void ArticulatedChain::forward_dynamics(const double* tau, const Eigen::Vector3d
     parent.pA = parent.pv + b.pA + b.Iac + b.U * (b.u / b.d);
   }
   Vector6d a_parent;
-  a_parent << 0.0, 0.0, 0.0, -gravity_;
+  a_parent.head<3>().setZero();
+  a_parent.tail<3>() = -gravity_;
   for (int i = 0; i < n; ++i) {
     const Body& b = bodies_[static_cast<std::size_t>(i)];
     const Vector6d a = a_parent + b.c;
@@ -304,10 +324,12 @@ void ArticulatedChain::mass_matrix(Eigen::Ref<Eigen::MatrixXd> D) const {
 void ArticulatedChain::bias_torque(double* h) const {
   const int n = joints();
   Vector6d a_parent;
-  a_parent << 0.0, 0.0, 0.0, -gravity_;
+  a_parent.head<3>().setZero();
+  a_parent.tail<3>() = -gravity_;
   for (const Body& b : bodies_) {
     b.a = a_parent + b.c;
-    b.f = b.I * b.a + cross_force(b.v, b.I * b.v);
+    b.f = inertia_times(b.I, b.h, b.mass, b.a) +
+          cross_force(b.v, inertia_times(b.I, b.h, b.mass, b.v));
     a_parent = b.a;
   }
   for (int i = n - 1; i >= 0; --i) {

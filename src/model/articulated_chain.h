@@ -88,6 +88,7 @@ class ArticulatedChain {
     mutable Vector6d v = Vector6d::Zero();  // spatial velocity
     mutable Vector6d c = Vector6d::Zero();  // velocity-product acceleration v x S qd
     mutable Matrix6d I = Matrix6d::Zero();  // spatial inertia
+    mutable Eigen::Vector3d h = Eigen::Vector3d::Zero();  // its first moment m c (I's [h]x)
     mutable double qd = 0.0;
     // per call work
     mutable Matrix6d IA = Matrix6d::Zero();  // articulated inertia (Ia once passed on)
