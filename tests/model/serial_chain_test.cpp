@@ -320,11 +320,13 @@ struct TaskCase {
 };
 
 TEST(OperationalSpace, ExactModelGivesXddEqualsAWithPostureTerm) {
-  // PUMA (n = 6, xyz: redundant, the posture term acts) and the planar arm (n = 3, xy).
+  // PUMA (n = 6, xyz: redundant, the posture term acts), the planar arm (n = 3, xy), and the
+  // PUMA in x, y (n = 6, m = 2: the inner loop's dynamic-size path; the others are unrolled).
   Eigen::VectorXd puma_q(6), planar_q(3);
   puma_q << 0.0, -0.8, -3.0, 0.0, 0.6, 0.0;
   planar_q << 0.4, 0.8, -0.6;
-  for (const TaskCase& c : {TaskCase{kPuma, {0, 1, 2}, puma_q}, TaskCase{kPlanar, {0, 1}, planar_q}}) {
+  for (const TaskCase& c : {TaskCase{kPuma, {0, 1, 2}, puma_q}, TaskCase{kPlanar, {0, 1}, planar_q},
+                            TaskCase{kPuma, {0, 1}, puma_q}}) {
     auto chain = load(c.model);
     const TaskSpace task{c.axes};
     const int n = chain->joints(), m = task.size();
