@@ -96,8 +96,8 @@ struct InnerLoop {
   }
 
   static InnerLoopResult torque(const SerialChain& chain, const TaskSpace& task,
-                                const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                                const Eigen::VectorXd& a, const Eigen::VectorXd& F,
+                                ConstVectorRef q, ConstVectorRef qd, ConstVectorRef a,
+                                ConstVectorRef F,
                                 const PostureSpec& posture, const SingularityGuard& guard,
                                 Eigen::VectorXd& tau) {
     const int n = chain.joints(), m = task.size();
@@ -111,9 +111,7 @@ struct InnerLoop {
     Joint h(n), b(n);
     dyn.mass_matrix(D);
     dyn.bias_torque(h.data());
-    for (int i = 0; i < n; ++i) {
-      b(i) = chain.joint_info()[static_cast<std::size_t>(i)].damping * qd(i);
-    }
+    chain.damping_torque(qd.data(), b.data());
     dyn.tool_jacobian(J3);
     const Eigen::Vector3d jd3 = dyn.tool_jacobian_dot_qd();
     TaskVector Jdqd(m);
@@ -150,8 +148,8 @@ struct InnerLoop {
 }  // namespace
 
 InnerLoopResult inner_loop_torque(const SerialChain& chain, const TaskSpace& task,
-                                  const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                                  const Eigen::VectorXd& a, const Eigen::VectorXd& F,
+                                  ConstVectorRef q, ConstVectorRef qd, ConstVectorRef a,
+                                  ConstVectorRef F,
                                   const PostureSpec& posture, const SingularityGuard& guard,
                                   Eigen::VectorXd& tau) {
   constexpr int X = Eigen::Dynamic;

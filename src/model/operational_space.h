@@ -60,11 +60,14 @@ void task_jacobian(const SerialChain& chain, const TaskSpace& task, const Eigen:
 Eigen::MatrixXd task_inertia(const SerialChain& chain, const TaskSpace& task,
                              const Eigen::VectorXd& q);
 
+// q, qd, a, F: vectors or Maps of the state (a Map binds without a copy).
+using ConstVectorRef = const Eigen::Ref<const Eigen::VectorXd>&;
+
 // tau of the inner loop above, with `chain` the controller's model. F: the measured force
 // on the environment (task axes), a: the commanded task acceleration.
 InnerLoopResult inner_loop_torque(const SerialChain& chain, const TaskSpace& task,
-                                  const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                                  const Eigen::VectorXd& a, const Eigen::VectorXd& F,
+                                  ConstVectorRef q, ConstVectorRef qd, ConstVectorRef a,
+                                  ConstVectorRef F,
                                   const PostureSpec& posture, const SingularityGuard& guard,
                                   Eigen::VectorXd& tau);
 

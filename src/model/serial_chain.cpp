@@ -114,7 +114,11 @@ void SerialChain::bias_torque(const Eigen::VectorXd& q, const Eigen::VectorXd& q
 void SerialChain::damping_torque(const Eigen::VectorXd& qd, Eigen::VectorXd& b) const {
   check_size(qd, n_, "qd");
   b.resize(n_);
-  for (int i = 0; i < n_; ++i) b(i) = description_.joints[static_cast<std::size_t>(i)].damping * qd(i);
+  damping_torque(qd.data(), b.data());
+}
+
+void SerialChain::damping_torque(const double* qd, double* b) const {
+  for (int i = 0; i < n_; ++i) b[i] = description_.joints[static_cast<std::size_t>(i)].damping * qd[i];
 }
 
 Eigen::Vector3d SerialChain::tool_position(const Eigen::VectorXd& q) const {

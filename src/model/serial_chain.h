@@ -46,6 +46,7 @@ class SerialChain {
   void bias_torque(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, Eigen::VectorXd& h) const;
   // B qd, the URDF's viscous joint damping
   void damping_torque(const Eigen::VectorXd& qd, Eigen::VectorXd& b) const;
+  void damping_torque(const double* qd, double* b) const;  // n entries each
 
   // Tool point x(q) in the base frame, m
   Eigen::Vector3d tool_position(const Eigen::VectorXd& q) const;

@@ -13,7 +13,7 @@
 namespace hic::sim {
 
 struct SerialChainPlant::Work {
-  mutable Eigen::VectorXd q, qd, qdd, tau, x, v, u, a, F;
+  mutable Eigen::VectorXd q, qd, qdd, tau, x, v, u;
   mutable Eigen::MatrixXd J;
 };
 
@@ -101,8 +101,6 @@ SerialChainPlant::SerialChainPlant(const scenario::Scenario& s) : work_(std::mak
   work_->qdd.resize(n_);
   work_->tau.resize(n_);
   work_->u.resize(n_);
-  work_->a.resize(m_);
-  work_->F.resize(m_);
   work_->x.resize(m_);
   work_->v.resize(m_);
   std::vector<double> y(static_cast<std::size_t>(state_size()));
@@ -291,15 +289,9 @@ void SerialChainPlant::measure(double, const double* y, Sensors& out) const {
 }
 
 void SerialChainPlant::actuate(double, const double* y, const double* a, const Sensors& measured) {
-  // Copied into vectors sized once: the inner loop takes VectorXd, and a Map would become a
-  // temporary (four allocations per sample).
-  Work& w = *work_;
-  w.q = Eigen::Map<const Eigen::VectorXd>(y, n_);
-  w.qd = Eigen::Map<const Eigen::VectorXd>(y + n_, n_);
-  w.a = Eigen::Map<const Eigen::VectorXd>(a, m_);
-  w.F = Eigen::Map<const Eigen::VectorXd>(measured.F.data(), m_);
-  const Eigen::VectorXd &q = w.q, &qd = w.qd, &av = w.a, &F = w.F;
-  Eigen::VectorXd& u = w.u;
+  const Eigen::Map<const Eigen::VectorXd> q(y, n_), qd(y + n_, n_);
+  const Eigen::Map<const Eigen::VectorXd> av(a, m_), F(measured.F.data(), m_);
+  Eigen::VectorXd& u = work_->u;  // sized once: no allocation per sample
   // u = J^T (Lambda a + mu + F) + N^T tau_posture with the controller's model      (eq. 3)
   const model::InnerLoopResult r =
       model::inner_loop_torque(controller_model(), task_, q, qd, av, F, posture_, guard_, u);
