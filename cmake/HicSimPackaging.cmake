@@ -55,7 +55,7 @@ set(HIC_SIM_PUBLIC_HEADERS
   io/builtin_scenarios.h io/json_document.h
   algebra/impedance_parser.h algebra/duality.h
   analysis/analysis_report.h analysis/duality_report.h analysis/trace_diff.h
-  analysis/diff_report_format.h)
+  analysis/diff_report_format.h analysis/run_pipeline.h)
 function(hic_header_closure out)
   set(todo ${ARGN})
   set(done "")

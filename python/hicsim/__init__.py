@@ -28,7 +28,8 @@ from . import _core
 from ._core import InputError, Scenario, Trace
 
 __all__ = [
-    "InputError", "Scenario", "Trace", "Outcome", "RunResult", "run", "check_duality",
+    "InputError", "DesignCheckError", "Scenario", "Trace", "Outcome", "RunResult", "run",
+    "check_duality",
     "analyze", "diff", "read_trace", "__version__",
 ]
 __version__: str = _core.__version__
@@ -130,17 +131,33 @@ class RunResult:
                 f"{len(self)} rows x {len(self.trace)} columns>")
 
 
-def run(scenario: Scenario, every: Optional[int] = None) -> RunResult:
-    """Runs ``scenario`` from its initial state to the end (or the first failure), in memory.
+class DesignCheckError(RuntimeError):
+    """``run(..., strict=True)`` refused: a design check of check-duality failed (as
+    ``hic-sim run --strict``, exit 1). ``reasons``: one line per failed axis."""
+
+    def __init__(self, reasons: List[str]):
+        super().__init__("design check failed: " + "; ".join(reasons))
+        self.reasons = reasons
+
+
+def run(scenario: Scenario, every: Optional[int] = None, *, strict: bool = False) -> RunResult:
+    """Runs ``scenario`` from its initial state to the end (or the first failure), in memory,
+    through the library's one run pipeline (the checks of check-duality, then the run), as
+    ``hic-sim run``.
 
     ``every``: one trace row every N controller samples (default: the scenario's
-    ``output.every``, as ``hic-sim run``); the last sample is always kept. A failed run is a
-    result with ``outcome.ok`` False, not an exception; a design that cannot be simulated
-    raises InputError. The GIL is released while it runs: Python threads run variants in
-    parallel (one Scenario may be shared by all of them)."""
+    ``output.every``, as ``hic-sim run``); the last sample is always kept. ``strict``: a failed
+    design check raises DesignCheckError instead of running (``run --strict``); otherwise the
+    failures are warnings in ``summary["design_checks"]``. A failed run is a result with
+    ``outcome.ok`` False, not an exception; a design that cannot be simulated raises
+    InputError. The GIL is released while it runs: Python threads run variants in parallel
+    (one Scenario may be shared by all of them)."""
     if every is not None and every < 1:
         raise ValueError("every must be a positive number of samples")
-    return RunResult(scenario, _core.run(scenario, every or 0))
+    raw = _core.run(scenario, every or 0, strict)
+    if "refused" in raw:
+        raise DesignCheckError(list(raw["refused"]))
+    return RunResult(scenario, raw)
 
 
 def check_duality(scenario: Optional[Scenario] = None, *, env: Optional[str] = None,

@@ -8,9 +8,8 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
-#include "analysis/design_checks.h"
+#include "analysis/run_pipeline.h"
 #include "common/error.h"
-#include "engine/simulation.h"
 #include "io/run_report.h"
 #include "json_to_python.h"
 #include "py_scenario.h"
@@ -66,24 +65,35 @@ py::array_t<T> to_array(const std::vector<T>& v) {
   return out;
 }
 
-// Returns the pieces hicsim.RunResult is made of (python/hicsim/__init__.py).
-py::dict run(const PyScenario& scenario, int every) {
+// Returns the pieces hicsim.RunResult is made of (python/hicsim/__init__.py), or, when strict
+// refused the run, {"refused": [reasons]}.
+py::dict run(const PyScenario& scenario, int every, bool strict) {
   if (every < 0) throw hic::InputError("every must be a positive number of samples");
   std::vector<std::string> columns;
   hic::sim::RunSummary summary;
   std::unique_ptr<MemorySink> sink;
+  hic::io::RunContext context;
+  bool refused = false;
+  std::vector<std::string> reasons;
   {
-    // Building the simulation checks the design (it may throw InputError): also without the GIL.
+    // The checks and building the simulation (which may throw InputError) without the GIL.
     py::gil_scoped_release release;
-    hic::sim::Simulation simulation(scenario.model);
-    columns = simulation.trace_columns();
-    sink = std::make_unique<MemorySink>(columns.size());
-    summary = simulation.run(sink.get(), every > 0 ? every : scenario.model->output.every);
+    hic::analysis::RunPipeline pipeline(scenario.model, {strict});
+    refused = pipeline.refused();
+    reasons = pipeline.refusal_reasons();
+    if (!refused) {
+      columns = pipeline.trace_columns();
+      sink = std::make_unique<MemorySink>(columns.size());
+      summary = pipeline.run(sink.get(), every);
+      context = pipeline.context();
+      context.trace_complete = summary.outcome.ok();
+    }
   }
-  // The checks `hic-sim run` makes before it integrates, so that .summary equals run --json.
-  const hic::io::RunContext context{scenario.model->name, scenario.model->file, "",
-                                    summary.outcome.ok(),
-                                    hic::analysis::check_design(*scenario.model).summary()};
+  if (refused) {
+    py::dict out;
+    out["refused"] = reasons;
+    return out;
+  }
   const std::size_t rows = sink->rows();
   py::array_t<double> values({static_cast<py::ssize_t>(columns.size()),
                               static_cast<py::ssize_t>(rows)});
@@ -106,9 +116,10 @@ py::dict run(const PyScenario& scenario, int every) {
 }  // namespace
 
 void bind_run(py::module_& m) {
-  m.def("run", &run, py::arg("scenario"), py::arg("every") = 0,
-        "Runs `scenario` in memory (every: trace rows per controller samples, 0 = the "
-        "scenario's output.every). The GIL is released while the simulation runs.");
+  m.def("run", &run, py::arg("scenario"), py::arg("every") = 0, py::arg("strict") = false,
+        "Runs `scenario` in memory through the library's run pipeline (every: trace rows per "
+        "controller samples, 0 = the scenario's output.every; strict: a failed design check "
+        "refuses the run). The GIL is released while it runs.");
 }
 
 }  // namespace hicsim

@@ -6,6 +6,7 @@ target_sources(hic_analysis PRIVATE
   sampled_data.cpp
   kalman_decomposition.cpp
   design_checks.cpp
+  run_pipeline.cpp
   joint_space_analysis.cpp
   frequency_response.cpp
   analysis_report.cpp

@@ -7,7 +7,7 @@
 #include <memory>
 #include <optional>
 
-#include "analysis/design_checks.h"
+#include "analysis/run_pipeline.h"
 #include "cli/commands.h"
 #include "cli/common_options.h"
 #include "cli/exit_codes.h"
@@ -19,7 +19,6 @@
 #include "io/run_report.h"
 #include "io/run_size.h"
 #include "io/trace_writer.h"
-#include "engine/simulation.h"
 
 namespace hic::cli {
 namespace {
@@ -113,17 +112,16 @@ void check_run_size(const scenario::Scenario& s, std::size_t columns, int every,
 }
 
 int run_scenario(const RunOptions& o) {
-  const scenario::Scenario s = load_scenario_arg(o.scenario, o.params);
-  // The checks of check-duality first (analysis/design_checks.h): warnings, or a refusal.
-  const analysis::DesignCheckReport checks = analysis::check_design(s);
-  if (o.strict && !checks.ok()) {
-    for (const auto& a : checks.axes) {
-      if (!a.ok()) std::cerr << "hic-sim: design check failed: " << a.reason << '\n';
+  auto scenario = std::make_shared<const scenario::Scenario>(load_scenario_arg(o.scenario, o.params));
+  const scenario::Scenario& s = *scenario;
+  analysis::RunPipeline pipeline(scenario, {o.strict});
+  if (pipeline.refused()) {
+    for (const auto& reason : pipeline.refusal_reasons()) {
+      std::cerr << "hic-sim: design check failed: " << reason << '\n';
     }
     std::cerr << "hic-sim: --strict: not running (see hic-sim check-duality)\n";
     return kExitFailed;
   }
-  sim::Simulation simulation(s);
   for (const auto& [name, value] : s.parameters) {
     verbose_note(o.common, "parameter " + name + " = " + std::to_string(value));
   }
@@ -131,15 +129,15 @@ int run_scenario(const RunOptions& o) {
                              std::to_string(s.duration) + " s at " +
                              std::to_string(s.controller.sample_rate) + " Hz");
   const int every = o.every > 0 ? o.every : s.output.every;
-  if (!o.allow_long) check_run_size(s, simulation.trace_columns().size(), every, !o.no_trace);
+  if (!o.allow_long) check_run_size(s, pipeline.trace_columns().size(), every, !o.no_trace);
 
-  io::RunContext context{s.name, s.file, "", true, checks.summary()};
+  io::RunContext context = pipeline.context();
   std::optional<io::TraceWriter> writer;
   std::optional<WriterSink> sink;
   if (!o.no_trace) {
     std::vector<std::string> inputs;  // never overwritten by the trace
     if (!o.scenario.empty() && o.scenario != "-") inputs.push_back(o.scenario);
-    writer.emplace(o.output.empty() ? s.name + ".csv" : o.output, simulation.trace_columns(),
+    writer.emplace(o.output.empty() ? s.name + ".csv" : o.output, pipeline.trace_columns(),
                    inputs);
     for (const auto& stale : writer->removed_stale()) {
       std::cerr << "hic-sim: removed '" << stale << "', left by a run that was killed\n";
@@ -148,7 +146,7 @@ int run_scenario(const RunOptions& o) {
   }
   std::optional<sim::RunSummary> result;
   try {
-    result = simulation.run(sink ? &*sink : nullptr, every);
+    result = pipeline.run(sink ? &*sink : nullptr, every);
     if (writer && result->outcome.ok()) writer->finish();
     if (writer && !result->outcome.ok()) writer->finish_incomplete();
   } catch (const IoError& e) {

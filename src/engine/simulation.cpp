@@ -247,8 +247,8 @@ struct Loop {
 
   void record_metrics(double t) {
     for (int i = 0; i < n; ++i) {
-      metric_samples[i] = {machine.mode(i), sensors.x[i], commands[i].xm, sensors.F[i],
-                           commands[i].Fm};
+      metric_samples[i] = {machine.mode(i), sensors.x[i], commands[i].xm, sensors.v[i],
+                           commands[i].vm,  sensors.F[i], commands[i].Fm};
     }
     metrics.sample(t, summary.stages.size() - 1, machine.stage_name(), metric_samples.data());
   }

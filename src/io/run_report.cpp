@@ -63,7 +63,7 @@ const char* mode_name(ControlMode mode) {
   return mode == ControlMode::Position ? "position" : "force";
 }
 
-// Stage metrics (engine/stage_metrics.h): per stage entry and axis.
+// Stage metrics (docs/metrics.md, engine/stage_metrics.h): per stage visit and axis.
 nlohmann::json stage_metrics_json(const sim::StageMetrics& m) {
   nlohmann::json axes = nlohmann::json::array();
   for (std::size_t i = 0; i < m.axes.size(); ++i) {
@@ -71,8 +71,13 @@ nlohmann::json stage_metrics_json(const sim::StageMetrics& m) {
     axes.push_back({{"axis", static_cast<int>(i) + 1},
                     {"mode", mode_name(a.mode)},
                     {"rms_position_error", number(a.rms_position_error)},
+                    {"max_position_error", number(a.max_position_error)},
                     {"rms_force_error", number(a.rms_force_error)},
+                    {"max_force_error", number(a.max_force_error)},
                     {"peak_force", number(a.peak_force)},
+                    {"step_quantity", sim::to_string(a.quantity)},
+                    {"step_time", number(a.step_time)},
+                    {"step", number(a.step)},
                     {"overshoot", number(a.overshoot)},
                     {"overshoot_percent", number(a.overshoot_percent)},
                     {"settling_time", number(a.settling_time)}});
@@ -81,21 +86,35 @@ nlohmann::json stage_metrics_json(const sim::StageMetrics& m) {
           {"samples", m.samples}, {"axes", axes}};
 }
 
+const char* unit_of(sim::StepQuantity q) {
+  switch (q) {
+    case sim::StepQuantity::Position: return " m";
+    case sim::StepQuantity::Velocity: return " m/s";
+    case sim::StepQuantity::Force: return " N";
+  }
+  return "";
+}
+
 void print_stage_metrics(std::ostream& out, const sim::StageMetrics& m) {
   out << "metrics   stage '" << m.stage << "' " << fixed(m.entered) << " to " << fixed(m.left)
-      << " s (2 % settling, overshoot of the step from entry to the last command):\n";
+      << " s (docs/metrics.md: 2 % settling band of the step):\n";
   for (std::size_t i = 0; i < m.axes.size(); ++i) {
     const auto& a = m.axes[i];
     const bool position = a.mode == ControlMode::Position;
-    const char* unit = position ? " m" : " N";
-    out << "            axis " << i + 1 << " " << mode_name(a.mode) << ": RMS "
-        << (position ? "x - xm " + fixed(a.rms_position_error) : "F - Fm " + fixed(a.rms_force_error))
-        << unit << ", peak |F| " << fixed(a.peak_force) << " N";
-    if (!std::isfinite(a.overshoot)) {
-      out << ", no step\n";
+    out << "            axis " << i + 1 << " " << mode_name(a.mode) << ": "
+        << (position ? "x - xm RMS " + fixed(a.rms_position_error) + " max " +
+                           fixed(a.max_position_error) + " m"
+                     : "F - Fm RMS " + fixed(a.rms_force_error) + " max " +
+                           fixed(a.max_force_error) + " N")
+        << ", peak |F| " << fixed(a.peak_force) << " N";
+    const char* q = sim::to_string(a.quantity);
+    if (!std::isfinite(a.step)) {
+      out << ", no step in " << q << "\n";
       continue;
     }
-    out << ", overshoot " << fixed(a.overshoot) << unit << " (" << fixed(a.overshoot_percent, 3)
+    const char* unit = unit_of(a.quantity);
+    out << ", step in " << q << " " << fixed(a.step) << unit << " at " << fixed(a.step_time)
+        << " s, overshoot " << fixed(a.overshoot) << unit << " (" << fixed(a.overshoot_percent, 3)
         << " %), settled "
         << (std::isfinite(a.settling_time) ? "after " + fixed(a.settling_time) + " s" : "never")
         << '\n';

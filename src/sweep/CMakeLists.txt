@@ -7,7 +7,6 @@ target_sources(hic_sweep PRIVATE
   random_draws.cpp
   expansion.cpp
   result_row.cpp
-  stage_metrics_sink.cpp
   duality_verdicts.cpp
   variant_runner.cpp
   result_files.cpp

@@ -1,11 +1,10 @@
 #pragma once
-// check-duality's verdicts for a whole scenario, condensed to a row's cells: the duality
-// principle, realizability and continuous closed-loop stability per stage and axis
-// (algebra/duality.h) and the sampled-data stability at the controller rate
-// (analysis/sampled_data.h), as `hic-sim check-duality` computes them.
+// check-duality's verdicts for a whole scenario, condensed to a row's cells: the design checks
+// the run pipeline made (analysis/design_checks.h, the one implementation) summed over the
+// stages and axes.
 #include <string>
 
-#include "scenario/scenario.h"
+#include "analysis/design_checks.h"
 
 namespace hic::sweep {
 
@@ -15,9 +14,9 @@ struct DualityVerdicts {
   bool ok = true;   // continuous rules, every pair
   bool sampled_ok = true;
   double max_spectral_radius = 0.0;  // over the pairs checked at the sample rate
-  std::string reason;  // the first failure, placed "stage 'press', axis 1: ..."
+  std::string reason;  // the first failing pair's reasons, placed "stage 'press', axis 1: ..."
 };
 
-DualityVerdicts duality_verdicts(const scenario::Scenario& scenario);
+DualityVerdicts duality_verdicts(const analysis::DesignCheckReport& checks);
 
 }  // namespace hic::sweep

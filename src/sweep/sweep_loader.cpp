@@ -233,10 +233,10 @@ void read_options(const JsonObject& top, SweepSpec& spec) {
     }
   }
   if (top.has("settling")) {
-    const JsonObject s(reader, top.require("settling"), top.pointer("settling"),
-                       {"relative", "absolute"}, "the settling band");
-    spec.settling.relative = s.number_or("relative", spec.settling.relative, NumberRule::NonNegative);
-    spec.settling.absolute = s.number_or("absolute", spec.settling.absolute, NumberRule::NonNegative);
+    // The band is no longer the sweep's: one metrics definition for run, sweep and Python.
+    reader.fail(top.pointer("settling"),
+                "'settling' is no longer a sweep option: the settling band is 2 % of each "
+                "step for every run and sweep (docs/metrics.md); remove the key");
   }
   if (top.has("trace")) {
     const JsonObject t(reader, top.require("trace"), top.pointer("trace"), {"keep", "every"},

@@ -54,15 +54,9 @@ struct MetricSet {
   bool outcome = true;        // status, message, end time, end stage
   bool stages = true;         // stage entry times
   bool final_values = true;   // final x, v, F per axis; plant values; joint tracking
-  bool stage_metrics = true;  // per stage and axis: max |F|, overshoot, settling, RMS errors
+  bool stage_metrics = true;  // docs/metrics.md, per stage and axis
   bool duality = true;        // check-duality's verdicts, continuous and sampled-data
   bool wall_time = true;
-};
-
-// |F - F_m| <= max(relative |F_m|, absolute) counts as settled (force settling time).
-struct SettlingBand {
-  double relative = 0.02;
-  double absolute = 0.05;  // N
 };
 
 struct TraceOption {
@@ -81,7 +75,6 @@ struct SweepSpec {
   RandomBlock random;
   std::vector<DerivedParameter> derived;
   MetricSet metrics;
-  SettlingBand settling;
   TraceOption trace;
   // Hash of everything that decides the rows (sweep document and base scenarios): outputs of
   // different sweeps are never mixed by --resume or merge.

@@ -2,16 +2,16 @@
 
 #include <chrono>
 #include <filesystem>
+#include <map>
 
 #include "common/error.h"
-#include "engine/simulation.h"
+#include "analysis/run_pipeline.h"
 #include "expr/symbol_table.h"
 #include "io/scenario_loader.h"
 #include "io/trace_writer.h"
 #include "plants/plant_factory.h"
 #include "scenario/symbols.h"
 #include "sweep/duality_verdicts.h"
-#include "sweep/stage_metrics_sink.h"
 
 namespace hic::sweep {
 
@@ -43,7 +43,7 @@ std::string status_word(const char* text) {
   return out;
 }
 
-// A kept trace (the sweep's "trace": {"keep": true}) behind the metrics sink.
+// A kept trace (the sweep's "trace": {"keep": true}).
 class TraceFileSink : public sim::TraceSink {
  public:
   explicit TraceFileSink(io::TraceWriter& writer) : writer_(&writer) {}
@@ -56,6 +56,28 @@ class TraceFileSink : public sim::TraceSink {
 };
 
 std::string axis_name(const char* what, std::size_t i) { return what + std::to_string(i + 1); }
+
+// docs/metrics.md: a stage's columns hold its last visit; `visits` counts them. Later visits
+// overwrite earlier ones.
+void set_stage_metrics(RowBuilder& row, const std::vector<sim::StageMetrics>& visits) {
+  std::map<std::string, std::int64_t> count;
+  for (const sim::StageMetrics& visit : visits) {
+    const std::string at = visit.stage + ".";
+    row.set(at + "visits", ++count[visit.stage]);
+    for (std::size_t i = 0; i < visit.axes.size(); ++i) {
+      const sim::AxisStageMetrics& a = visit.axes[i];
+      const bool force = a.mode == ControlMode::Force;
+      row.set(at + axis_name("max_abs_F", i), a.peak_force);
+      row.set(at + axis_name(force ? "rms_F_error" : "rms_x_error", i),
+              force ? a.rms_force_error : a.rms_position_error);
+      row.set(at + axis_name(force ? "max_F_error" : "max_x_error", i),
+              force ? a.max_force_error : a.max_position_error);
+      row.set(at + axis_name("overshoot", i), a.overshoot);
+      row.set(at + axis_name("overshoot_percent", i), a.overshoot_percent);
+      row.set(at + axis_name("settling", i), a.settling_time);
+    }
+  }
+}
 
 }  // namespace
 
@@ -102,16 +124,14 @@ VariantRunner::VariantRunner(const SweepSpec& spec) : spec_(&spec) {
   for (const auto& base : bases_) {
     if (!m.stage_metrics) break;
     for (const auto& stage : base.scenario.stages) {
+      const std::string at = stage.name + ".";
+      columns_.add(at + "visits");
       for (std::size_t i = 0; i < static_cast<std::size_t>(base.scenario.axes()); ++i) {
         const bool force = i < stage.axes.size() && stage.axes[i].mode == ControlMode::Force;
-        const std::string at = stage.name + ".";
-        columns_.add(at + axis_name("max_abs_F", i));
-        if (i < stage.axes.size() && !force) columns_.add(at + axis_name("rms_x_error", i));
-        if (force) {
-          columns_.add(at + axis_name("rms_F_error", i));
-          columns_.add(at + axis_name("F_overshoot", i));
-          columns_.add(at + axis_name("F_settling", i));
-        }
+        for (const char* name : {"max_abs_F", force ? "rms_F_error" : "rms_x_error",
+                                 force ? "max_F_error" : "max_x_error", "overshoot",
+                                 "overshoot_percent", "settling"})
+          columns_.add(at + axis_name(name, i));
       }
     }
   }
@@ -164,8 +184,9 @@ void VariantRunner::fill_run(const Variant& v, RowBuilder& row, const std::strin
       // The base document passed the schema when the sweep was loaded (layout above).
       io::reparse_scenario(base.document, base.file, expansion_->overrides(v)));
   const MetricSet& m = spec_->metrics;
+  analysis::RunPipeline pipeline(scenario);
   if (m.duality) {
-    const DualityVerdicts d = duality_verdicts(*scenario);
+    const DualityVerdicts d = duality_verdicts(pipeline.checks());
     if (d.checks > 0) {
       row.set("duality_ok", d.ok);
       row.set("duality_failed", static_cast<std::int64_t>(d.failed));
@@ -174,19 +195,15 @@ void VariantRunner::fill_run(const Variant& v, RowBuilder& row, const std::strin
       row.set("duality_reason", d.reason);
     }
   }
-  sim::Simulation simulation(scenario);
   std::unique_ptr<io::TraceWriter> trace;
+  std::unique_ptr<TraceFileSink> sink;
   if (!trace_dir.empty()) {
     trace = std::make_unique<io::TraceWriter>(
         (std::filesystem::path(trace_dir) / ("variant-" + std::to_string(v.index) + ".csv")).string(),
-        simulation.trace_columns());
+        pipeline.trace_columns());
+    sink = std::make_unique<TraceFileSink>(*trace);
   }
-  const bool watch = m.stage_metrics || trace;
-  std::unique_ptr<TraceFileSink> file_sink;
-  if (trace) file_sink = std::make_unique<TraceFileSink>(*trace);
-  StageMetricsSink sink(*scenario, simulation.trace_columns(), spec_->settling, file_sink.get(),
-                        spec_->trace.every);
-  const sim::RunSummary summary = simulation.run(watch ? &sink : nullptr, 1);
+  const sim::RunSummary summary = pipeline.run(sink.get(), spec_->trace.every);
   if (trace) summary.outcome.ok() ? trace->finish() : trace->finish_incomplete();
 
   status = status_word(sim::to_string(summary.outcome.status));
@@ -208,23 +225,7 @@ void VariantRunner::fill_run(const Variant& v, RowBuilder& row, const std::strin
     row.set(at + "max_error", summary.joints[j].max_error);
     row.set(at + "final_error", summary.joints[j].final_error);
   }
-  if (!m.stage_metrics) return;
-  const auto metrics = sink.finish();
-  for (std::size_t s = 0; s < metrics.size(); ++s) {
-    const std::string at = scenario->stages[s].name + ".";
-    for (std::size_t i = 0; i < metrics[s].size(); ++i) {
-      const AxisStageMetrics& a = metrics[s][i];
-      if (!a.visited) continue;
-      row.set(at + axis_name("max_abs_F", i), a.max_abs_F);
-      if (a.force_mode) {
-        row.set(at + axis_name("rms_F_error", i), a.rms_F_error);
-        row.set(at + axis_name("F_overshoot", i), a.F_overshoot);
-        row.set(at + axis_name("F_settling", i), a.F_settling);
-      } else {
-        row.set(at + axis_name("rms_x_error", i), a.rms_x_error);
-      }
-    }
-  }
+  if (m.stage_metrics) set_stage_metrics(row, summary.stage_metrics);
 }
 
 }  // namespace hic::sweep

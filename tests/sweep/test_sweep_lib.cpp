@@ -1,6 +1,6 @@
 // The sweep library: random draws (determinism, Latin hypercube strata, the normal quantile
-// against erfc), the expansion's order and derived parameters, the stage-metric sink on a
-// trace whose figures are known by hand.
+// against erfc), the expansion's order and derived parameters, a row's stage metrics against
+// the run pipeline's.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -13,10 +13,12 @@
 
 #include "common/error.h"
 #include "common/interrupt.h"
+#include "analysis/run_pipeline.h"
 #include "io/json_document.h"
+#include "io/scenario_loader.h"
 #include "sweep/expansion.h"
 #include "sweep/random_draws.h"
-#include "sweep/stage_metrics_sink.h"
+#include "sweep/variant_runner.h"
 #include "sweep/sweep_loader.h"
 #include "sweep/sweep_runner.h"
 
@@ -134,32 +136,32 @@ TEST(Expansion, DerivedCycleIsAnErrorAtItsPointer) {
   }
 }
 
-TEST(StageMetricsSink, FiguresOfAKnownForceStep) {
-  scenario::Scenario s;
-  s.initial_x = {0.0};
-  s.initial_v = {0.0};
-  scenario::Stage press;
-  press.name = "press";
-  press.axes.resize(1);
-  press.axes[0].mode = ControlMode::Force;
-  s.stages = {press};
-  const std::vector<std::string> columns = {"x1", "v1", "a1", "xm1", "vm1", "F1", "Fm1"};
-  StageMetricsSink sink(s, columns, SettlingBand{0.02, 0.05});
-  // F rises past Fm = 10 to 12, undershoots to 9, then stays within 0.2 N.
-  const std::vector<std::pair<double, double>> samples = {
-      {1.0, 0.0}, {1.1, 12.0}, {1.2, 9.0}, {1.3, 10.1}, {1.4, 10.0}};
-  for (const auto& [t, F] : samples) {
-    const double row[] = {0, 0, 0, 0, 0, F, 10.0};
-    sink.row(t, "press", row);
-  }
-  const auto m = sink.finish();
-  ASSERT_EQ(m.size(), 1U);
-  const AxisStageMetrics& a = m[0][0];
-  EXPECT_TRUE(a.force_mode);
-  EXPECT_EQ(a.max_abs_F, 12.0);
-  EXPECT_DOUBLE_EQ(a.F_overshoot, 2.0);  // the step goes up: the excursion above Fm
-  EXPECT_NEAR(a.F_settling, 0.2, 1e-12);  // last sample outside the band: t = 1.2
-  EXPECT_NEAR(a.rms_F_error, std::sqrt((100.0 + 4.0 + 1.0 + 0.01 + 0.0) / 5.0), 1e-12);
+// The row's stage metrics are the run pipeline's (docs/metrics.md), bit for bit: Fig. 5's
+// velocity step, measured on v.
+TEST(VariantRunner, StageMetricsAreThoseOfTheRunPipeline) {
+  const SweepSpec spec = spec_of(R"({"name": "t", "scenario": "fig5_resistive_position.json",
+      "grid": {"parameters": {"B": {"values": [30]}}}})");
+  const VariantRunner runner(spec);
+  const Row row = runner.run(0);
+  ASSERT_EQ(row.status, "completed");
+  analysis::RunPipeline pipeline(std::make_shared<const scenario::Scenario>(
+      io::load_scenario(kScenarioDir + "/fig5_resistive_position.json")));
+  const sim::RunSummary summary = pipeline.run(nullptr);
+  ASSERT_EQ(summary.stage_metrics.size(), 1U);
+  const sim::AxisStageMetrics& a = summary.stage_metrics[0].axes.at(0);
+  EXPECT_EQ(a.quantity, sim::StepQuantity::Velocity);
+  EXPECT_GT(a.overshoot_percent, 1.0);  // a damping ratio of 0.58
+  const auto cell = [&](const std::string& name) {
+    const long at = runner.columns().find(name);
+    EXPECT_GE(at, 0) << name;
+    return std::get<double>(row.cells.at(static_cast<std::size_t>(at)));
+  };
+  EXPECT_EQ(cell("move.rms_x_error1"), a.rms_position_error);
+  EXPECT_EQ(cell("move.max_x_error1"), a.max_position_error);
+  EXPECT_EQ(cell("move.max_abs_F1"), a.peak_force);
+  EXPECT_EQ(cell("move.overshoot1"), a.overshoot);
+  EXPECT_EQ(cell("move.overshoot_percent1"), a.overshoot_percent);
+  EXPECT_EQ(cell("move.settling1"), a.settling_time);
 }
 
 long lines_of(const std::string& path) {

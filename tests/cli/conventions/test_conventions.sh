@@ -108,6 +108,6 @@ assert 0 < press["settling_time"] < 0.3, press
 PY
 hs 0 run "$SRC/scenarios/peg_in_hole.json" --no-trace
 expect_in "$WORK/out" "metrics   stage 'press'"
-expect_in "$WORK/out" "axis 1 force: RMS F - Fm"
+expect_in "$WORK/out" "axis 1 force: F - Fm RMS"
 
 finish
