@@ -136,6 +136,19 @@ TEST(Expansion, DerivedCycleIsAnErrorAtItsPointer) {
   }
 }
 
+// One settling band for run, sweep and Python (docs/metrics.md): the old per-sweep band is
+// refused at its place rather than silently ignored.
+TEST(SweepLoader, TheOldSettlingKeyIsRefusedAtItsPlace) {
+  try {
+    spec_of(R"({"name": "t", "scenario": "fig5_resistive_position.json",
+        "settling": {"relative": 0.05}})");
+    FAIL() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.where().pointer, "/settling");
+    EXPECT_NE(error.message().find("docs/metrics.md"), std::string::npos);
+  }
+}
+
 // The row's stage metrics are the run pipeline's (docs/metrics.md), bit for bit: Fig. 5's
 // velocity step, measured on v.
 TEST(VariantRunner, StageMetricsAreThoseOfTheRunPipeline) {
