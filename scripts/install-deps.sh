@@ -12,6 +12,7 @@ packages=(
   liburdfdom-dev liborocos-kdl-dev
   slurmctld slurmd munge
   clang libclang-rt-14-dev
+  strace
 )
 
 missing=()

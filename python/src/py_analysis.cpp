@@ -69,7 +69,7 @@ py::object analyze(const PyScenario& s, const std::vector<double>& omega, bool e
   hic::analysis::BodeTable table;
   {
     py::gil_scoped_release release;
-    report = hic::analysis::analyze_scenario(*s.model, options);
+    report = hic::analysis::analyze_scenario(*s.compiled, options);
     table = hic::analysis::bode_table(report, omega, sampled);
   }
   py::dict responses;

@@ -75,7 +75,7 @@ py::dict run(const PyScenario& scenario, int every) {
   {
     // Building the simulation checks the design (it may throw InputError): also without the GIL.
     py::gil_scoped_release release;
-    hic::sim::Simulation simulation(scenario.model);
+    hic::sim::Simulation simulation(scenario.compiled);
     columns = simulation.trace_columns();
     sink = std::make_unique<MemorySink>(columns.size());
     summary = simulation.run(sink.get(), every > 0 ? every : scenario.model->output.every);
@@ -83,7 +83,7 @@ py::dict run(const PyScenario& scenario, int every) {
   // The checks `hic-sim run` makes before it integrates, so that .summary equals run --json.
   const hic::io::RunContext context{scenario.model->name, scenario.model->file, "",
                                     summary.outcome.ok(),
-                                    hic::analysis::check_design(*scenario.model).summary()};
+                                    hic::analysis::check_design(*scenario.compiled).summary()};
   const std::size_t rows = sink->rows();
   py::array_t<double> values({static_cast<py::ssize_t>(columns.size()),
                               static_cast<py::ssize_t>(rows)});

@@ -20,8 +20,10 @@ PyScenario PyScenario::from_document(nlohmann::json document, std::string label,
       hic::io::parse_scenario(document, label, overrides));
   // As `hic-sim validate`: a design that cannot be simulated (improper impedance, Zm not
   // realisable) is refused when loaded, not at the first run.
-  const hic::sim::Simulation check(model);
-  return {std::move(document), std::move(label), std::move(overrides), std::move(model)};
+  auto compiled = hic::engine::compile(model);
+  const hic::sim::Simulation check(compiled);
+  return {std::move(document), std::move(label), std::move(overrides), std::move(model),
+          std::move(compiled)};
 }
 
 namespace {
@@ -68,9 +70,8 @@ std::vector<std::string> stage_names(const PyScenario& s) {
 }
 
 std::vector<std::string> trace_columns(const PyScenario& s) {
-  const hic::sim::Simulation simulation(s.model);
   std::vector<std::string> columns{"t", "stage"};
-  for (const auto& c : simulation.trace_columns()) columns.push_back(c);
+  for (const auto& c : s.compiled->trace_columns) columns.push_back(c);
   return columns;
 }
 

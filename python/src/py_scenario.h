@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <pybind11/pybind11.h>
 
+#include "engine/model.h"
 #include "scenario/scenario.h"
 
 namespace hicsim {
@@ -17,6 +18,7 @@ struct PyScenario {
   std::string label;  // the file, or what the text was called
   hic::scenario::ParameterMap overrides;
   std::shared_ptr<const hic::scenario::Scenario> model;
+  std::shared_ptr<const hic::engine::Model> compiled;  // engine/model.h, compiled once
 
   static PyScenario from_document(nlohmann::json document, std::string label,
                                   hic::scenario::ParameterMap overrides);

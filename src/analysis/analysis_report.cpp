@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "algebra/impedance_class.h"
+#include "engine/model.h"
 
 namespace hic::analysis {
 
@@ -19,11 +20,14 @@ bool AnalysisReport::ok() const {
 }
 
 AnalysisReport analyze_scenario(const scenario::Scenario& s, const AnalyzeOptions& options) {
+  return analyze_scenario(*engine::compile(s), options);
+}
+
+AnalysisReport analyze_scenario(const engine::Model& model, const AnalyzeOptions& options) {
+  const scenario::Scenario& s = model.spec();
   AnalysisReport report;
   report.scenario = s.name;
-  report.plant = s.is_port() ? "port"
-                 : std::holds_alternative<scenario::SerialChainPlant>(s.plant) ? "serial_chain"
-                                                                               : "revolute_prismatic";
+  report.plant = model.plant.type;
   report.sample_rate = s.controller.sample_rate;
   if (s.controller.joint_space()) {
     report.sampled_model =
@@ -32,8 +36,8 @@ AnalysisReport analyze_scenario(const scenario::Scenario& s, const AnalyzeOption
     report.joint_space = analyze_joint_space(s);
     return report;
   }
-  const auto ports = scenario_ports(s);
-  if (s.is_port()) {
+  const auto ports = scenario_ports(model);
+  if (model.plant.type == "port") {  // the port's own mass, not a task inertia
     report.sampled_model = "one-DOF port per axis with the plant's robot mass " +
                            format_number(ports.empty() ? 0.0 : ports.front().port.robot_mass) +
                            " kg and environment";

@@ -50,6 +50,8 @@ struct AnalyzeOptions {
   bool edges = true;  // search for the smallest stable rate and the largest stable stiffness
 };
 
+AnalysisReport analyze_scenario(const engine::Model& model, const AnalyzeOptions& options = {});
+// Compiles the scenario first.
 AnalysisReport analyze_scenario(const scenario::Scenario& scenario,
                                 const AnalyzeOptions& options = {});
 

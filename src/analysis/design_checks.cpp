@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "engine/model.h"
+
 namespace hic::analysis {
 
 bool DesignCheckReport::ok() const {
@@ -12,6 +14,11 @@ bool DesignCheckReport::ok() const {
 }
 
 DesignCheckReport check_design(const scenario::Scenario& s) {
+  return check_design(*engine::compile(s));
+}
+
+DesignCheckReport check_design(const engine::Model& model) {
+  const scenario::Scenario& s = model.spec();
   DesignCheckReport report;
   report.sample_rate = s.controller.sample_rate;
   for (const auto& stage : s.stages) {
@@ -30,7 +37,7 @@ DesignCheckReport check_design(const scenario::Scenario& s) {
     }
   }
   // scenario_ports comes in the same stage-major order.
-  const auto ports = scenario_ports(s);
+  const auto ports = scenario_ports(model);
   for (std::size_t k = 0; k < report.axes.size() && k < ports.size(); ++k) {
     AxisDesignCheck& c = report.axes[k];
     if (c.duality.realizable) {

@@ -37,6 +37,7 @@ struct DesignCheckReport {
   io::DesignChecks summary() const;
 };
 
-DesignCheckReport check_design(const scenario::Scenario& scenario);
+DesignCheckReport check_design(const engine::Model& model);
+DesignCheckReport check_design(const scenario::Scenario& scenario);  // compiles it first
 
 }  // namespace hic::analysis

@@ -11,9 +11,7 @@
 #include "analysis/kalman_decomposition.h"
 #include "algebra/state_space.h"
 #include "common/error.h"
-#include "model/operational_space.h"
-#include "model/revolute_prismatic_arm.h"
-#include "model/serial_chain.h"
+#include "engine/model.h"
 #include "design/environment_split.h"
 #include "design/zrem_realization.h"
 
@@ -422,44 +420,9 @@ StabilityEdges stability_edges(const SampledPort& port) {
   return edges;
 }
 
-namespace {
-
-// Lambda_ii(q0) of a serial chain, q0 from inverse kinematics of the initial position.
-std::vector<double> serial_chain_task_inertia(const scenario::SerialChainPlant& spec,
-                                              const std::vector<double>& x0) {
-  const model::SerialChain chain(model::urdf_chain_from_file(spec.urdf, spec.base, spec.tip),
-                                 {spec.gravity[0], spec.gravity[1], spec.gravity[2]},
-                                 {spec.tool_offset[0], spec.tool_offset[1], spec.tool_offset[2]});
-  const model::TaskSpace task{spec.task_axes};
-  const Eigen::VectorXd posture =
-      Eigen::Map<const Eigen::VectorXd>(spec.posture.data(), chain.joints());
-  const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(x0.data(), task.size());
-  const Eigen::MatrixXd L =
-      model::task_inertia(chain, task, model::inverse_kinematics(chain, task, x, posture));
-  std::vector<double> out;
-  for (int i = 0; i < task.size(); ++i) out.push_back(L(i, i));
-  return out;
-}
-
-}  // namespace
-
-std::vector<ScenarioPort> scenario_ports(const scenario::Scenario& s) {
-  std::vector<double> masses(static_cast<std::size_t>(s.axes()), 1.0);
-  if (const auto* port = std::get_if<scenario::PortPlant>(&s.plant)) {
-    std::fill(masses.begin(), masses.end(), port->robot_mass);
-  } else if (const auto* chain = std::get_if<scenario::SerialChainPlant>(&s.plant)) {
-    // each task axis with the operational-space inertia Lambda_ii at the initial position
-    const auto lambda = serial_chain_task_inertia(*chain, s.initial_x);
-    for (std::size_t i = 0; i < masses.size() && i < lambda.size(); ++i) masses[i] = lambda[i];
-  } else {
-    const auto& arm = std::get<scenario::ArmPlant>(s.plant);
-    const model::ArmParameters p{arm.plant.I1, arm.plant.m2, arm.plant.g};
-    const Eigen::Vector2d x0(s.initial_x.at(0), s.initial_x.at(1));
-    const Eigen::Matrix2d D = model::task_inertia(p, model::inverse_kinematics(x0));
-    for (std::size_t i = 0; i < masses.size() && i < 2; ++i) {
-      masses[i] = D(static_cast<int>(i), static_cast<int>(i));
-    }
-  }
+std::vector<ScenarioPort> scenario_ports(const engine::Model& model) {
+  const scenario::Scenario& s = model.spec();
+  const std::vector<double>& masses = model.plant.task_inertia;
   std::vector<ScenarioPort> ports;
   for (const auto& stage : s.stages) {
     for (std::size_t i = 0; i < stage.axes.size(); ++i) {

@@ -18,6 +18,10 @@
 #include "algebra/rational.h"
 #include "scenario/scenario.h"
 
+namespace hic::engine {
+struct Model;  // engine/model.h
+}
+
 namespace hic::analysis {
 
 // A discrete mode counts as stable when |z| < 1 - kDiscreteStabilityTolerance: a mode that
@@ -115,14 +119,14 @@ struct StabilityEdges {
 };
 StabilityEdges stability_edges(const SampledPort& port);
 
-// The ports of a scenario: one per stage and axis. Port plants use the plant's robot mass
-// and Ze; the arm uses the diagonal of its task inertia D(x) at the initial position as the
-// effective mass of each task axis and each stage's declared environment.
+// The ports of a compiled scenario: one per stage and axis, each with the effective mass the
+// compiled plant states for its task axis (plants/plant_model.h: the port's robot mass, the
+// diagonal of the task inertia at the initial position) and the stage's declared Ze.
 struct ScenarioPort {
   std::string stage;
   int axis = 1;  // 1-based
   SampledPort port;
 };
-std::vector<ScenarioPort> scenario_ports(const scenario::Scenario& scenario);
+std::vector<ScenarioPort> scenario_ports(const engine::Model& model);
 
 }  // namespace hic::analysis

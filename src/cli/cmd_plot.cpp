@@ -47,9 +47,13 @@ struct PlotCliOptions {
 // The surface of Fig. 11: from --scenario, else the built-in peg-in-the-hole scenario.
 std::optional<scenario::SurfaceSpec> surface_of(const PlotCliOptions& cli) {
   const scenario::Scenario s = load_scenario_arg(cli.scenario);
-  if (const auto* arm = std::get_if<scenario::ArmPlant>(&s.plant)) return arm->surface;
-  if (const auto* chain = std::get_if<scenario::SerialChainPlant>(&s.plant)) return chain->surface;
-  return std::nullopt;
+  struct Surface {
+    using Result = std::optional<scenario::SurfaceSpec>;
+    Result operator()(const scenario::PortPlant&) const { return std::nullopt; }
+    Result operator()(const scenario::ArmPlant& arm) const { return arm.surface; }
+    Result operator()(const scenario::SerialChainPlant& chain) const { return chain.surface; }
+  };
+  return std::visit(Surface{}, s.plant);
 }
 
 analysis::Figure make_figure(const PlotCliOptions& cli) {

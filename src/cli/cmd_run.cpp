@@ -113,9 +113,10 @@ void check_run_size(const scenario::Scenario& s, std::size_t columns, int every,
 }
 
 int run_scenario(const RunOptions& o) {
-  const scenario::Scenario s = load_scenario_arg(o.scenario, o.params);
+  const auto model = engine::compile(load_scenario_arg(o.scenario, o.params));
+  const scenario::Scenario& s = model->spec();
   // The checks of check-duality first (analysis/design_checks.h): warnings, or a refusal.
-  const analysis::DesignCheckReport checks = analysis::check_design(s);
+  const analysis::DesignCheckReport checks = analysis::check_design(*model);
   if (o.strict && !checks.ok()) {
     for (const auto& a : checks.axes) {
       if (!a.ok()) std::cerr << "hic-sim: design check failed: " << a.reason << '\n';
@@ -123,7 +124,7 @@ int run_scenario(const RunOptions& o) {
     std::cerr << "hic-sim: --strict: not running (see hic-sim check-duality)\n";
     return kExitFailed;
   }
-  sim::Simulation simulation(s);
+  sim::Simulation simulation(model);
   for (const auto& [name, value] : s.parameters) {
     verbose_note(o.common, "parameter " + name + " = " + std::to_string(value));
   }

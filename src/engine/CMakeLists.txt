@@ -13,6 +13,8 @@ target_sources(hic_engine PRIVATE
   guard.cpp
   outcome.cpp
   simulation.cpp
+  compile.cpp
+  run_data.cpp
   stage_metrics.cpp
   stage_machine.cpp
 )

@@ -11,27 +11,13 @@
 #include "engine/integrator_factory.h"
 #include "engine/stage_machine.h"
 #include "expr/symbol_table.h"
+#include "engine/run_data.h"
 #include "plants/joint_actuated.h"
-#include "plants/plant_factory.h"
-#include "scenario/symbols.h"
 
 namespace hic::sim {
 namespace {
 
-constexpr int kAxisColumns = 7;     // x v a xm vm F Fm
-constexpr int kAxisSymbols = 6;     // x v F xm vm Fm
 constexpr long kInterruptPoll = 64;  // samples between polls of the stop request
-
-// Names bound in the symbol table: t, the parameters, the measured signals and every latch.
-void define_symbols(const scenario::Scenario& s, expr::SymbolTable& symbols) {
-  symbols.define("t");
-  symbols.define("ts");
-  for (const auto& [name, value] : s.parameters) symbols.define(name, value);
-  for (const auto& name : scenario::measured_symbols(s)) symbols.define(name);
-  for (const auto& stage : s.stages) {
-    for (const auto& latch : stage.latches) symbols.define(latch.name);
-  }
-}
 
 std::string describe_state(const double* y, int n) {
   std::string out = "[";
@@ -41,96 +27,12 @@ std::string describe_state(const double* y, int n) {
 
 }  // namespace
 
-// Everything one run changes: the symbol table the expressions read, the plant (held
-// actuation, contact mode), the stage machine (current stage, latches, filter states) and
-// a joint-space controller's reference model. Built from the scenario for each run.
-struct Simulation::RunState {
-  expr::SymbolTable symbols;
-  std::unique_ptr<ControlledPlant> plant;
-  std::unique_ptr<StageMachine> machine;
-  // Joint-space controllers (VSMFC, computed torque) replace the HIC laws on a plant that
-  // takes joint torques.
-  std::unique_ptr<JointController> joint;
-  JointActuated* joint_plant = nullptr;
-  std::vector<std::string> extra_columns;
-
-  // Slots of the measured names, per axis: x v F xm vm Fm; then the plant's own (q1 q2).
-  std::vector<double*> slots;
-  double* t_slot = nullptr;
-  std::vector<double> plant_symbols;
-
-  explicit RunState(const scenario::Scenario& s) {
-    define_symbols(s, symbols);
-    t_slot = symbols.find("t");
-    for (const auto& name : scenario::measured_symbols(s)) slots.push_back(symbols.find(name));
-    plant = make_plant(s, symbols);
-    machine = std::make_unique<StageMachine>(s, symbols);
-    extra_columns = plant->extra_columns();
-    plant_symbols.resize(slots.size() - static_cast<std::size_t>(kAxisSymbols * plant->axes()));
-    if (s.controller.joint_space()) attach_joint_controller(s);
-  }
-
-  void attach_joint_controller(const scenario::Scenario& s) {
-    joint_plant = plant->joint_actuated();
-    if (!joint_plant || joint_plant->joints() != 2) {
-      throw InputError("a joint-space controller needs a two-joint arm plant",
-                       {s.file, s.controller.pointer, std::nullopt});
-    }
-    std::vector<double> y0(static_cast<std::size_t>(plant->state_size()));
-    plant->initial_state(y0.data());
-    Eigen::Vector2d q0, qd0;
-    joint_plant->joint_state(y0.data(), q0.data(), qd0.data());
-    joint = make_joint_controller(s, symbols, q0);
-    for (auto& name : joint->columns()) extra_columns.push_back(std::move(name));
-  }
-
-  void publish(double t, const Sensors& m, const AxisCommandValues* c, const double* y) {
-    *t_slot = t;
-    const int n = plant->axes();
-    for (int i = 0; i < n; ++i) {
-      double* const* s = slots.data() + kAxisSymbols * i;
-      *s[0] = m.x[i];
-      *s[1] = m.v[i];
-      *s[2] = m.F[i];
-      *s[3] = c[i].xm;
-      *s[4] = c[i].vm;
-      *s[5] = c[i].Fm;
-    }
-    if (plant_symbols.empty()) return;
-    plant->extra_symbols(y, plant_symbols.data());
-    for (std::size_t k = 0; k < plant_symbols.size(); ++k) {
-      *slots[static_cast<std::size_t>(kAxisSymbols * n) + k] = plant_symbols[k];
-    }
-  }
-};
-
-namespace {
-
-// The design layer (Zrem realisation, environment split, multisine) knows the JSON pointer of
-// what it rejects but not the file: its errors are placed in the scenario's file here, so that
-// they read FILE: POINTER: message like the loader's.
-std::unique_ptr<Simulation::RunState> build_run_state(const scenario::Scenario& s) {
-  try {
-    return std::make_unique<Simulation::RunState>(s);
-  } catch (const InputError& e) {
-    if (!e.where().file.empty()) throw;
-    Location where = e.where();
-    where.file = s.file;
-    throw InputError(e.message(), where);
-  }
+Simulation::Simulation(std::shared_ptr<const engine::Model> model) : model_(std::move(model)) {
+  if (model_->refusal) throw *model_->refusal;
 }
-
-}  // namespace
 
 Simulation::Simulation(std::shared_ptr<const scenario::Scenario> scenario)
-    : scenario_(std::move(scenario)), fresh_(build_run_state(*scenario_)) {
-  for (int i = 1; i <= fresh_->plant->axes(); ++i) {
-    for (const char* base : {"x", "v", "a", "xm", "vm", "F", "Fm"}) {
-      columns_.push_back(base + std::to_string(i));
-    }
-  }
-  for (const auto& extra : fresh_->extra_columns) columns_.push_back(extra);
-}
+    : Simulation(engine::compile(std::move(scenario))) {}
 
 Simulation::Simulation(const scenario::Scenario& scenario)
     : Simulation(std::make_shared<const scenario::Scenario>(scenario)) {}
@@ -141,7 +43,7 @@ namespace {
 
 struct Loop {
   const scenario::Scenario& scenario;
-  Simulation::RunState& state;
+  engine::Data& state;
   ControlledPlant& plant;
   StageMachine& machine;
   Integrator& solver;
@@ -346,8 +248,8 @@ Outcome failure(Outcome::Status status, const std::string& what, const Integrato
 
 RunSummary Simulation::run(TraceSink* sink, int every) {
   const auto wall_start = std::chrono::steady_clock::now();
-  const scenario::Scenario& s = *scenario_;
-  std::unique_ptr<RunState> state = fresh_ ? std::move(fresh_) : build_run_state(s);
+  const scenario::Scenario& s = model_->spec();
+  const auto state = engine::placed_in(s, [&] { return std::make_unique<engine::Data>(*model_); });
   ControlledPlant& plant = *state->plant;
   RunSummary summary;
 
@@ -364,7 +266,7 @@ RunSummary Simulation::run(TraceSink* sink, int every) {
     return summary;
   }
   Loop loop{s, *state, plant, *state->machine, *solver, sink, std::max(every, 1), summary};
-  loop.row.resize(columns_.size());
+  loop.row.resize(model_->trace_columns.size());
   loop.breakpoints = plant.breakpoints();
   std::sort(loop.breakpoints.begin(), loop.breakpoints.end());
 

@@ -32,28 +32,42 @@ int stage_index(const scenario::Scenario& scenario, const scenario::Transition& 
 
 }  // namespace
 
-StageMachine::StageMachine(const scenario::Scenario& scenario, expr::SymbolTable& symbols)
+StageLaws realise_laws(const scenario::Scenario& scenario) {
+  const double T = 1.0 / scenario.controller.sample_rate;
+  StageLaws laws;
+  for (const auto& stage : scenario.stages) {
+    std::vector<AxisLaw>& axes = laws.emplace_back();
+    for (const auto& axis : stage.axes) {
+      axes.emplace_back(axis.mode, axis.manipulator, T, scenario.controller.zrem);
+    }
+  }
+  return laws;
+}
+
+StageMachine::StageMachine(const scenario::Scenario& scenario, const StageLaws& laws,
+                           expr::SymbolTable& symbols)
     : symbols_(symbols),
       ts_slot_(symbols.define("ts")),
       x_entry_(static_cast<std::size_t>(scenario.axes()), 0.0) {
   for (std::size_t k = 0; k < scenario.stages.size(); ++k) {
-    stages_.push_back(compile(scenario, k));
+    stages_.push_back(compile(scenario, laws.at(k), k));
   }
   if (stages_.empty()) {
     throw InputError("a scenario needs at least one stage", {scenario.file, "/stages", {}});
   }
 }
 
-StageMachine::Stage StageMachine::compile(const scenario::Scenario& scenario, std::size_t index) {
+StageMachine::Stage StageMachine::compile(const scenario::Scenario& scenario,
+                                          const std::vector<AxisLaw>& laws, std::size_t index) {
   const scenario::Stage& spec = scenario.stages[index];
-  const double T = 1.0 / scenario.controller.sample_rate;
   Stage stage;
   stage.name = spec.name;
   stage.timeout = spec.timeout;
-  for (const auto& axis_spec : spec.axes) {
+  for (std::size_t i = 0; i < spec.axes.size(); ++i) {
+    const scenario::AxisStage& axis_spec = spec.axes[i];
     Axis axis;
     axis.mode = axis_spec.mode;
-    axis.law = AxisLaw(axis_spec.mode, axis_spec.manipulator, T, scenario.controller.zrem);
+    axis.law = laws.at(i);
     axis.x = command(axis_spec.command.x, symbols_, scenario.seed);
     axis.v = command(axis_spec.command.v, symbols_, scenario.seed);
     axis.a = command(axis_spec.command.a, symbols_, scenario.seed);

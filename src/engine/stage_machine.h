@@ -20,11 +20,19 @@ struct AxisCommandValues {
   double Fm = 0.0;                      // N (force mode; NaN in position mode)
 };
 
+// The outer-loop laws of every stage and axis, realised once per compiled model
+// (engine/model.h), their filters at rest; each run's stage machine copies them.
+using StageLaws = std::vector<std::vector<AxisLaw>>;
+// Throws InputError for a Zm that cannot be realised.
+StageLaws realise_laws(const scenario::Scenario& scenario);
+
 class StageMachine {
  public:
   // `symbols` must already hold t, ts, the parameters, the measured names and every latch
-  // name of the scenario. Throws InputError for designs that cannot be realised.
-  StageMachine(const scenario::Scenario& scenario, expr::SymbolTable& symbols);
+  // name of the scenario; `laws` are realise_laws(scenario)'s. Throws InputError for commands
+  // that cannot be compiled.
+  StageMachine(const scenario::Scenario& scenario, const StageLaws& laws,
+               expr::SymbolTable& symbols);
 
   enum class Event { Stay, Switched, Ended, TimedOut };
   // At a sample: the symbols hold the measurements at time t. Checks the current stage's
@@ -68,7 +76,8 @@ class StageMachine {
   };
   static constexpr int kEnd = -1;
 
-  Stage compile(const scenario::Scenario& scenario, std::size_t index);
+  Stage compile(const scenario::Scenario& scenario, const std::vector<AxisLaw>& laws,
+                std::size_t index);
   AxisCommandValues axis_commands(const Axis& axis, int i, double t) const;
 
   expr::SymbolTable& symbols_;

@@ -4,7 +4,7 @@
 
 #include "algebra/polynomial.h"
 #include "common/error.h"
-#include "model/urdf_chain.h"
+#include "model/urdf_library.h"
 #include "io/json_document.h"
 #include "io/json_pointer.h"
 #include "io/scenario_loader_parts.h"
@@ -197,8 +197,8 @@ SerialChainPlant read_serial_chain(const JsonObject& object, const Scenario& sce
   plant.base = object.string("base");
   plant.tip = object.string("tip");
   try {
-    const model::UrdfChain chain = model::urdf_chain_from_file(plant.urdf, plant.base, plant.tip);
-    for (const auto& j : chain.joints) plant.joint_names.push_back(j.name);
+    plant.loaded = model::load_urdf(plant.urdf, plant.base, plant.tip);
+    for (const auto& j : plant.loaded->chain.joints) plant.joint_names.push_back(j.name);
   } catch (const InputError& e) {
     reader.fail(object.pointer("urdf"), "URDF " + plant.urdf + ": " + e.message());
   }

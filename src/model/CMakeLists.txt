@@ -9,4 +9,5 @@ target_sources(hic_model PRIVATE
   serial_chain.cpp
   surface_with_hole.cpp
   urdf_chain.cpp
+  urdf_library.cpp
 )

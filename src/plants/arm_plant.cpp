@@ -241,4 +241,11 @@ std::vector<std::string> ArmPlant::warnings() const {
   return out;
 }
 
+std::vector<double> ArmPlant::task_inertia(const scenario::ArmPlant& arm,
+                                           const std::vector<double>& x0) {
+  const Eigen::Vector2d x(x0.at(0), x0.at(1));
+  const Eigen::Matrix2d D = model::task_inertia(to_model(arm.plant), model::inverse_kinematics(x));
+  return {D(0, 0), D(1, 1)};
+}
+
 }  // namespace hic::sim

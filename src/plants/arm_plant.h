@@ -32,6 +32,9 @@ class ArmPlant final : public ControlledPlant, public JointActuated {
   bool on_roots(double t, double* y, const int* directions) override;
 
   int axes() const override { return 2; }
+  // kg: D_ii(q0), the task inertia's diagonal at the initial position (q0 = IK(x0))
+  static std::vector<double> task_inertia(const scenario::ArmPlant& arm,
+                                          const std::vector<double>& x0);
   void initial_state(double* y) const override;
   void measure(double t, const double* y, Sensors& out) const override;
   void actuate(double t, const double* y, const double* a, const Sensors& measured) override;

@@ -5,14 +5,69 @@
 #include "plants/serial_chain_plant.h"
 
 namespace hic::sim {
+namespace {
 
-std::unique_ptr<ControlledPlant> make_plant(const scenario::Scenario& scenario,
+template <class... F>
+struct Overloaded : F... {
+  using F::operator()...;
+};
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
+
+}  // namespace
+
+std::string plant_type(const scenario::Plant& plant) {
+  return std::visit(Overloaded{[](const scenario::PortPlant&) { return "port"; },
+                               [](const scenario::ArmPlant&) { return "revolute_prismatic"; },
+                               [](const scenario::SerialChainPlant&) { return "serial_chain"; }},
+                    plant);
+}
+
+std::unique_ptr<ControlledPlant> make_plant(const scenario::Scenario& s,
+                                            const plants::PlantModel& model,
                                             expr::SymbolTable& symbols) {
-  if (scenario.is_port()) return std::make_unique<PortPlant>(scenario, symbols);
-  if (std::holds_alternative<scenario::SerialChainPlant>(scenario.plant)) {
-    return std::make_unique<SerialChainPlant>(scenario);
+  return std::visit(
+      Overloaded{[&](const scenario::PortPlant&) -> std::unique_ptr<ControlledPlant> {
+                   return std::make_unique<PortPlant>(s, symbols);
+                 },
+                 [&](const scenario::ArmPlant&) -> std::unique_ptr<ControlledPlant> {
+                   return std::make_unique<ArmPlant>(s);
+                 },
+                 [&](const scenario::SerialChainPlant&) -> std::unique_ptr<ControlledPlant> {
+                   return std::make_unique<SerialChainPlant>(s, model);
+                 }},
+      s.plant);
+}
+
+plants::PlantModel compile_plant(const scenario::Scenario& s) {
+  plants::PlantModel out;
+  out.type = plant_type(s.plant);
+  out.axes = s.axes();
+  std::visit(
+      Overloaded{
+          [&](const scenario::PortPlant& port) {
+            out.task_inertia.assign(static_cast<std::size_t>(out.axes), port.robot_mass);
+          },
+          [&](const scenario::ArmPlant& arm) {
+            out.task_inertia = ArmPlant::task_inertia(arm, s.initial_x);
+          },
+          [&](const scenario::SerialChainPlant& chain) {
+            out.urdf = chain.loaded ? chain.loaded
+                                    : model::load_urdf(chain.urdf, chain.base, chain.tip);
+            SerialChainPlant::solve_initial(s, out);
+          }},
+      s.plant);
+  return out;
+}
+
+void record_plant(const ControlledPlant& plant, plants::PlantModel& out) {
+  std::vector<double> y0(static_cast<std::size_t>(plant.state_size()));
+  plant.initial_state(y0.data());
+  out.extra_columns = plant.extra_columns();
+  out.final_value_names.clear();
+  for (const auto& [name, value] : plant.final_values(y0.data())) {
+    out.final_value_names.push_back(name);
   }
-  return std::make_unique<ArmPlant>(scenario);
 }
 
 }  // namespace hic::sim

@@ -58,13 +58,39 @@ model::ContactSolid to_model(const scenario::ContactSolidSpec& c) {
   return out;
 }
 
+// q(0): inverse kinematics of x(0) from the posture.
+Eigen::VectorXd initial_joints(const model::SerialChain& chain, const model::TaskSpace& task,
+                               const Eigen::VectorXd& x0, const Eigen::VectorXd& posture,
+                               const std::string& file) {
+  try {
+    return model::inverse_kinematics(chain, task, x0, posture);
+  } catch (const std::domain_error&) {
+    throw InputError("the initial tool position is out of the chain's reach from the posture "
+                     "q (inverse kinematics did not converge)",
+                     {file, "/initial/x", std::nullopt});
+  }
+}
+
+plants::PlantModel urdf_only(const scenario::SerialChainPlant& spec) {
+  plants::PlantModel out;
+  out.urdf = spec.loaded ? spec.loaded : model::load_urdf(spec.urdf, spec.base, spec.tip);
+  return out;
+}
+
 }  // namespace
 
-SerialChainPlant::SerialChainPlant(const scenario::Scenario& s) : work_(std::make_unique<Work>()) {
+SerialChainPlant::SerialChainPlant(const scenario::Scenario& s)
+    : SerialChainPlant(s, urdf_only(std::get<scenario::SerialChainPlant>(s.plant))) {}
+
+SerialChainPlant::SerialChainPlant(const scenario::Scenario& s, const plants::PlantModel& compiled)
+    : work_(std::make_unique<Work>()) {
   const auto& spec = std::get<scenario::SerialChainPlant>(s.plant);
   file_ = s.file;
-  const model::UrdfChain description =
-      model::urdf_chain_from_file(spec.urdf, spec.base, spec.tip);
+  const model::UrdfChain& description = compiled.urdf->chain;
+  if (!compiled.initial_joints.empty()) {
+    q0_ = Eigen::Map<const Eigen::VectorXd>(compiled.initial_joints.data(),
+                                           static_cast<Eigen::Index>(compiled.initial_joints.size()));
+  }
   joints_ = description.joints;
   chain_ = std::make_unique<model::SerialChain>(description, vec3(spec.gravity),
                                                 vec3(spec.tool_offset));
@@ -125,14 +151,8 @@ SerialChainPlant::SerialChainPlant(const scenario::Scenario& s) : work_(std::mak
 SerialChainPlant::~SerialChainPlant() = default;
 
 void SerialChainPlant::initial_state(double* y) const {
-  Eigen::VectorXd q;
-  try {
-    q = model::inverse_kinematics(*chain_, task_, x0_, posture_.q0);
-  } catch (const std::domain_error&) {
-    throw InputError("the initial tool position is out of the chain's reach from the posture "
-                     "q (inverse kinematics did not converge)",
-                     {file_, "/initial/x", std::nullopt});
-  }
+  const Eigen::VectorXd q =
+      q0_.size() > 0 ? q0_ : initial_joints(*chain_, task_, x0_, posture_.q0, file_);
   const Eigen::VectorXd qd = model::joint_velocity(*chain_, task_, q, v0_);
   // The tool hangs at rest on its spring: K_t (x - p) = -m_t S gravity.
   const Eigen::VectorXd p = x0_ + tool_.mass * gravity_task_ / tool_.stiffness;
@@ -381,6 +401,19 @@ std::vector<std::string> SerialChainPlant::warnings() const {
     out.push_back("a joint on its limit stop in " + std::to_string(stop_samples_) + " samples");
   }
   return out;
+}
+
+void SerialChainPlant::solve_initial(const scenario::Scenario& s, plants::PlantModel& out) {
+  const auto& spec = std::get<scenario::SerialChainPlant>(s.plant);
+  const model::SerialChain chain(out.urdf->chain, vec3(spec.gravity), vec3(spec.tool_offset));
+  const model::TaskSpace task{spec.task_axes};
+  const Eigen::VectorXd posture = Eigen::Map<const Eigen::VectorXd>(spec.posture.data(), chain.joints());
+  const Eigen::VectorXd x0 = Eigen::Map<const Eigen::VectorXd>(s.initial_x.data(), task.size());
+  const Eigen::VectorXd q0 = initial_joints(chain, task, x0, posture, s.file);
+  out.initial_joints.assign(q0.data(), q0.data() + q0.size());
+  const Eigen::MatrixXd L = model::task_inertia(chain, task, q0);
+  out.task_inertia.clear();
+  for (int i = 0; i < task.size(); ++i) out.task_inertia.push_back(L(i, i));
 }
 
 }  // namespace hic::sim

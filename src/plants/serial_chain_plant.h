@@ -24,13 +24,21 @@
 #include "model/surface_with_hole.h"
 #include "plants/controlled_plant.h"
 #include "plants/joint_stops.h"
+#include "plants/plant_model.h"
 #include "scenario/scenario.h"
 
 namespace hic::sim {
 
 class SerialChainPlant final : public ControlledPlant {
  public:
-  explicit SerialChainPlant(const scenario::Scenario& scenario);
+  // From the compiled plant (plants/plant_model.h): its URDF parse and its initial joint
+  // position (else solved here by inverse kinematics).
+  SerialChainPlant(const scenario::Scenario& scenario, const plants::PlantModel& model);
+  explicit SerialChainPlant(const scenario::Scenario& scenario);  // reads the URDF if needed
+  // For compile_plant: q(0) by inverse kinematics of x(0) from the posture, and the diagonal
+  // of the task inertia Lambda(q0), into `model` (whose urdf is set). Throws InputError when
+  // x(0) is out of reach.
+  static void solve_initial(const scenario::Scenario& scenario, plants::PlantModel& model);
   ~SerialChainPlant() override;
 
   int state_size() const override { return 2 * n_ + 2 * m_; }
@@ -80,6 +88,7 @@ class SerialChainPlant final : public ControlledPlant {
   std::vector<double> torque_limit_;  // per joint, 0: none
   std::vector<model::ChainJoint> joints_;
   Eigen::VectorXd x0_, v0_;
+  Eigen::VectorXd q0_;  // compiled q(0); empty: solve it
   Eigen::VectorXd u_;  // held joint actuation
   std::unique_ptr<Work> work_;
   long saturated_samples_ = 0;

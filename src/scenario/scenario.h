@@ -10,6 +10,7 @@
 // stiffness N/m, damping N s/m, masses kg, angles rad, inertia kg m^2.
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -18,6 +19,10 @@
 
 #include "algebra/duality.h"   // ControlMode
 #include "algebra/rational.h"  // Rational
+
+namespace hic::model {
+struct LoadedUrdf;  // model/urdf_library.h
+}
 
 namespace hic::scenario {
 
@@ -234,6 +239,9 @@ struct JointStopsSpec {
 
 struct SerialChainPlant {
   std::string urdf;                      // the file, resolved against the scenario's folder
+  // The file as the loader read and parsed it (null in scenarios built in code): the compiled
+  // model takes the chain from here, so that a run reads the URDF once.
+  std::shared_ptr<const model::LoadedUrdf> loaded;
   std::string base;                      // link names
   std::string tip;
   std::vector<std::string> joint_names;  // the chain's moving joints (read at load time)

@@ -10,9 +10,12 @@ std::vector<std::string> measured_symbols(const Scenario& scenario) {
     }
   }
   // the plant's joints: q1, q2 for the arm, q1..qn for a serial chain
-  int joints = 0;
-  if (std::holds_alternative<ArmPlant>(scenario.plant)) joints = 2;
-  if (const auto* chain = std::get_if<SerialChainPlant>(&scenario.plant)) joints = chain->joints();
+  struct Joints {
+    int operator()(const PortPlant&) const { return 0; }
+    int operator()(const ArmPlant&) const { return 2; }
+    int operator()(const SerialChainPlant& chain) const { return chain.joints(); }
+  };
+  const int joints = std::visit(Joints{}, scenario.plant);
   for (int j = 1; j <= joints; ++j) names.push_back("q" + std::to_string(j));
   return names;
 }

@@ -7,7 +7,8 @@
 
 namespace hic::sweep {
 
-DualityVerdicts duality_verdicts(const scenario::Scenario& scenario) {
+DualityVerdicts duality_verdicts(const engine::Model& model) {
+  const scenario::Scenario& scenario = model.spec();
   DualityVerdicts out;
   std::vector<bool> realizable;
   std::vector<bool> pair_ok;
@@ -24,7 +25,7 @@ DualityVerdicts duality_verdicts(const scenario::Scenario& scenario) {
   }
   out.checks = static_cast<int>(pair_ok.size());
   // scenario_ports comes in the same stage-major order (as in cmd_check_duality.cpp).
-  const auto ports = analysis::scenario_ports(scenario);
+  const auto ports = analysis::scenario_ports(model);
   for (std::size_t k = 0; k < ports.size() && k < realizable.size(); ++k) {
     if (!realizable[k]) continue;
     const auto sampled = analysis::sampled_data_stability(ports[k].port);

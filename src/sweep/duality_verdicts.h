@@ -5,7 +5,7 @@
 // (analysis/sampled_data.h), as `hic-sim check-duality` computes them.
 #include <string>
 
-#include "scenario/scenario.h"
+#include "engine/model.h"
 
 namespace hic::sweep {
 
@@ -18,6 +18,6 @@ struct DualityVerdicts {
   std::string reason;  // the first failure, placed "stage 'press', axis 1: ..."
 };
 
-DualityVerdicts duality_verdicts(const scenario::Scenario& scenario);
+DualityVerdicts duality_verdicts(const engine::Model& model);
 
 }  // namespace hic::sweep

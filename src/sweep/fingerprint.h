@@ -1,26 +1,9 @@
 #pragma once
-// FNV-1a, 64 bit: a stable hash of the texts that decide a sweep's rows, so that --resume and
-// merge never join the outputs of two different sweeps. Not cryptographic; collisions between
-// two real sweep files are not a concern.
-#include <cstdint>
-#include <string_view>
+// The sweep's fingerprint of the texts that decide its rows: common/fingerprint.h.
+#include "common/fingerprint.h"
 
 namespace hic::sweep {
 
-class Fingerprint {
- public:
-  void add(std::string_view text) {
-    for (const unsigned char c : text) {
-      value_ ^= c;
-      value_ *= 1099511628211ULL;
-    }
-    value_ ^= 0xff;  // separates consecutive texts
-    value_ *= 1099511628211ULL;
-  }
-  std::uint64_t value() const { return value_; }
-
- private:
-  std::uint64_t value_ = 14695981039346656037ULL;
-};
+using hic::Fingerprint;
 
 }  // namespace hic::sweep

@@ -5,35 +5,14 @@
 
 #include "common/error.h"
 #include "engine/simulation.h"
-#include "expr/symbol_table.h"
 #include "io/scenario_loader.h"
 #include "io/trace_writer.h"
-#include "plants/plant_factory.h"
-#include "scenario/symbols.h"
 #include "sweep/duality_verdicts.h"
 #include "sweep/stage_metrics_sink.h"
 
 namespace hic::sweep {
 
 namespace {
-
-// The names the plant reports at the end of a run (RunSummary::plant_values), read from a
-// plant built on the base scenario the way the simulation builds it.
-std::vector<std::string> plant_value_names(const scenario::Scenario& s) {
-  expr::SymbolTable symbols;
-  symbols.define("t");
-  symbols.define("ts");
-  for (const auto& [name, value] : s.parameters) symbols.define(name, value);
-  for (const auto& name : scenario::measured_symbols(s)) symbols.define(name);
-  for (const auto& stage : s.stages)
-    for (const auto& latch : stage.latches) symbols.define(latch.name);
-  const auto plant = sim::make_plant(s, symbols);
-  std::vector<double> y(static_cast<std::size_t>(plant->state_size()));
-  plant->initial_state(y.data());
-  std::vector<std::string> names;
-  for (const auto& [name, value] : plant->final_values(y.data())) names.push_back(name);
-  return names;
-}
 
 // Outcome words as column values: "stage timed out" -> "stage_timed_out".
 std::string status_word(const char* text) {
@@ -64,7 +43,7 @@ VariantRunner::VariantRunner(const SweepSpec& spec) : spec_(&spec) {
   for (const auto& base : spec.scenarios) {
     BaseLayout layout{io::parse_scenario(base.document, base.file), {}};
     try {
-      layout.plant_values = plant_value_names(layout.scenario);
+      layout.plant_values = engine::compile(layout.scenario)->plant.final_value_names;
     } catch (const InputError& e) {
       throw e.within(base.file, "");
     }
@@ -163,9 +142,10 @@ void VariantRunner::fill_run(const Variant& v, RowBuilder& row, const std::strin
   const auto scenario = std::make_shared<const scenario::Scenario>(
       // The base document passed the schema when the sweep was loaded (layout above).
       io::reparse_scenario(base.document, base.file, expansion_->overrides(v)));
+  const auto model = engine::compile(scenario);
   const MetricSet& m = spec_->metrics;
   if (m.duality) {
-    const DualityVerdicts d = duality_verdicts(*scenario);
+    const DualityVerdicts d = duality_verdicts(*model);
     if (d.checks > 0) {
       row.set("duality_ok", d.ok);
       row.set("duality_failed", static_cast<std::int64_t>(d.failed));
@@ -174,7 +154,7 @@ void VariantRunner::fill_run(const Variant& v, RowBuilder& row, const std::strin
       row.set("duality_reason", d.reason);
     }
   }
-  sim::Simulation simulation(scenario);
+  sim::Simulation simulation(model);
   std::unique_ptr<io::TraceWriter> trace;
   if (!trace_dir.empty()) {
     trace = std::make_unique<io::TraceWriter>(

@@ -12,6 +12,7 @@
 #include "analysis/sampled_data.h"
 #include "sampled_port.h"
 #include "io/scenario_loader.h"
+#include "engine/model.h"
 #include "engine/simulation.h"
 
 namespace hic::analysis {
@@ -180,7 +181,7 @@ ForceRecorder simulate(double rate) {
 TEST(SampledData, VerdictAgreesWithTheSimulation) {
   const auto s =
       io::load_scenario(HIC_SOURCE_DIR "/tests/analysis/scenarios/tool_resonance_port.json");
-  const auto ports = scenario_ports(s);
+  const auto ports = scenario_ports(*engine::compile(s));
   ASSERT_EQ(ports.size(), 1u);
   SampledPort p = ports[0].port;
   const auto edges = stability_edges(p);

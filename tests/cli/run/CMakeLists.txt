@@ -4,3 +4,10 @@ add_test(NAME cli_run
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_run.sh $<TARGET_FILE:hic-sim>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_run PROPERTIES LABELS cli TIMEOUT 300)
+
+# hic-sim run of a URDF scenario opens the URDF once (strace; skipped without it).
+add_test(NAME cli_run_urdf_read_once
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_urdf_read_once.sh $<TARGET_FILE:hic-sim>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_run_urdf_read_once PROPERTIES LABELS cli TIMEOUT 120
+                     SKIP_RETURN_CODE 77)

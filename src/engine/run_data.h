@@ -1,0 +1,64 @@
+#pragma once
+// The per-run state of a compiled model (engine/model.h; MuJoCo's mjData): the symbol table
+// the expressions read, the plant (held actuation, contact mode), the stage machine (current
+// stage, latches, filter states) and a joint-space controller's reference model. Built from
+// the Model for each run: no file is read and nothing is solved that the Model fixed.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/error.h"
+#include "control/joint_controller.h"
+#include "engine/model.h"
+#include "engine/stage_machine.h"
+#include "expr/symbol_table.h"
+#include "plants/controlled_plant.h"
+#include "plants/joint_actuated.h"
+
+namespace hic::engine {
+
+struct Data {
+  expr::SymbolTable symbols;
+  std::unique_ptr<sim::ControlledPlant> plant;
+  std::unique_ptr<sim::StageMachine> machine;
+  // Joint-space controllers (VSMFC, computed torque) replace the HIC laws on a plant that
+  // takes joint torques.
+  std::unique_ptr<sim::JointController> joint;
+  sim::JointActuated* joint_plant = nullptr;
+
+  // Slots of the measured names, per axis: x v F xm vm Fm; then the plant's own (q1 q2).
+  std::vector<double*> slots;
+  double* t_slot = nullptr;
+  std::vector<double> plant_symbols;
+
+  // Throws InputError (placed in the scenario's file) for what compile() would refuse.
+  explicit Data(const Model& model);
+
+  // The trace columns of the plant and the joint controller after the per-axis ones.
+  std::vector<std::string> extra_columns() const;
+  // Binds t, the measurements and the commands in force to the expressions' names.
+  void publish(double t, const sim::Sensors& m, const sim::AxisCommandValues* c, const double* y);
+
+ private:
+  void attach_joint_controller(const scenario::Scenario& s);
+};
+
+// Names bound in a symbol table: t, ts, the parameters, the measured signals and every latch.
+void define_symbols(const scenario::Scenario& s, expr::SymbolTable& symbols);
+
+// The design layer (Zrem realisation, environment split, multisine) knows the JSON pointer of
+// what it rejects but not the file: `build` runs with its errors placed in the scenario's file,
+// so that they read FILE: POINTER: message like the loader's.
+template <class Build>
+auto placed_in(const scenario::Scenario& s, Build&& build) -> decltype(build()) {
+  try {
+    return build();
+  } catch (const InputError& e) {
+    if (!e.where().file.empty()) throw;
+    Location where = e.where();
+    where.file = s.file;
+    throw InputError(e.message(), where);
+  }
+}
+
+}  // namespace hic::engine
