@@ -78,7 +78,7 @@ py::dict run(const PyScenario& scenario, int every, bool strict) {
   {
     // The checks and building the simulation (which may throw InputError) without the GIL.
     py::gil_scoped_release release;
-    hic::analysis::RunPipeline pipeline(scenario.model, {strict});
+    hic::analysis::RunPipeline pipeline(scenario.compiled, {strict});
     refused = pipeline.refused();
     reasons = pipeline.refusal_reasons();
     if (!refused) {

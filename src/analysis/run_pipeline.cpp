@@ -4,11 +4,14 @@
 
 namespace hic::analysis {
 
-RunPipeline::RunPipeline(std::shared_ptr<const scenario::Scenario> scenario, RunPolicy policy)
-    : scenario_(std::move(scenario)), checks_(check_design(*scenario_)) {
+RunPipeline::RunPipeline(std::shared_ptr<const engine::Model> model, RunPolicy policy)
+    : model_(std::move(model)), checks_(check_design(*model_)) {
   if (policy.strict && !checks_.ok()) return;
-  simulation_ = std::make_unique<sim::Simulation>(scenario_);
+  simulation_ = std::make_unique<sim::Simulation>(model_);
 }
+
+RunPipeline::RunPipeline(std::shared_ptr<const scenario::Scenario> scenario, RunPolicy policy)
+    : RunPipeline(engine::compile(std::move(scenario)), policy) {}
 
 std::vector<std::string> RunPipeline::refusal_reasons() const {
   std::vector<std::string> out;
@@ -26,11 +29,11 @@ const std::vector<std::string>& RunPipeline::trace_columns() const {
 
 sim::RunSummary RunPipeline::run(sim::TraceSink* sink, int every) {
   if (refused()) throw std::logic_error("RunPipeline: the run was refused (strict)");
-  return simulation_->run(sink, every > 0 ? every : scenario_->output.every);
+  return simulation_->run(sink, every > 0 ? every : scenario().output.every);
 }
 
 io::RunContext RunPipeline::context() const {
-  return {scenario_->name, scenario_->file, "", true, checks_.summary()};
+  return {scenario().name, scenario().file, "", true, checks_.summary()};
 }
 
 }  // namespace hic::analysis

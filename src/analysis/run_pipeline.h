@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "analysis/design_checks.h"
+#include "engine/model.h"
 #include "engine/run_summary.h"
 #include "engine/simulation.h"
 #include "engine/trace_sink.h"
@@ -25,9 +26,12 @@ struct RunPolicy {
 
 class RunPipeline {
  public:
+  explicit RunPipeline(std::shared_ptr<const engine::Model> model, RunPolicy policy = {});
+  // Compiles the scenario first (engine::compile).
   explicit RunPipeline(std::shared_ptr<const scenario::Scenario> scenario, RunPolicy policy = {});
 
-  const scenario::Scenario& scenario() const { return *scenario_; }
+  const engine::Model& model() const { return *model_; }
+  const scenario::Scenario& scenario() const { return model_->spec(); }
   const DesignCheckReport& checks() const { return checks_; }
   // Strict and a design check failed: there is no simulation and run() throws.
   bool refused() const { return !simulation_; }
@@ -42,7 +46,7 @@ class RunPipeline {
   io::RunContext context() const;
 
  private:
-  std::shared_ptr<const scenario::Scenario> scenario_;
+  std::shared_ptr<const engine::Model> model_;
   DesignCheckReport checks_;
   std::unique_ptr<sim::Simulation> simulation_;
 };

@@ -112,9 +112,9 @@ void check_run_size(const scenario::Scenario& s, std::size_t columns, int every,
 }
 
 int run_scenario(const RunOptions& o) {
-  auto scenario = std::make_shared<const scenario::Scenario>(load_scenario_arg(o.scenario, o.params));
-  const scenario::Scenario& s = *scenario;
-  analysis::RunPipeline pipeline(scenario, {o.strict});
+  analysis::RunPipeline pipeline(engine::compile(load_scenario_arg(o.scenario, o.params)),
+                                 {o.strict});
+  const scenario::Scenario& s = pipeline.scenario();
   if (pipeline.refused()) {
     for (const auto& reason : pipeline.refusal_reasons()) {
       std::cerr << "hic-sim: design check failed: " << reason << '\n';
