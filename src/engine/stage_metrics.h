@@ -79,14 +79,34 @@ class StageMetricsAccumulator {
   std::vector<StageMetrics> results() const;
 
  private:
+  // One step quantity of one axis over a visit, streamed: besides a few running values it keeps
+  // only the suffix maxima of |y - ym| (each larger than every later one), among which is the
+  // last sample outside any band, so nothing is stored per sample and the band can be set
+  // once the step's end is known.
+  struct StepTracker {
+    struct Record {
+      double t, error;
+    };
+    bool changed = false;  // the command left its value at entry: the step starts there
+    double ym_entry = 0.0, ym_last = 0.0, t_start = 0.0, y0 = 0.0, y_max = 0.0, y_min = 0.0;
+    std::vector<Record> records;
+    void add(double t, double y, double ym, bool first);
+    void start_at(double t, double y);
+  };
+  struct AxisRun {
+    ControlMode mode = ControlMode::Position;
+    double sum2 = 0.0, max_error = 0.0, peak_force = 0.0;
+    double vm_last = 0.0;
+    StepTracker x, v, F;
+  };
+  static AxisStageMetrics measure(const AxisRun& run, long samples);
   void close_visit();
 
   int axes_;
   bool open_ = false;
   std::size_t visit_ = 0;
   StageMetrics current_;
-  std::vector<double> times_;
-  std::vector<std::vector<AxisSample>> samples_;  // per axis, the visit's samples
+  std::vector<AxisRun> runs_;
   std::vector<StageMetrics> done_;
 };
 
