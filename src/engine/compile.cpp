@@ -7,18 +7,26 @@
 namespace hic::engine {
 namespace {
 
-// What only a run would meet (realised laws, commands, guards, the plant's sources, the
-// joint controller's design), checked by building one Data; it names the trace's columns.
+// The realised laws, and one plant (with a joint-space controller on it) built to check its
+// sources and the controller's design and to name their columns; the stage machine's
+// commands and guards are checked by the Simulation that builds the first Data.
 void compile_runs(Model& model) {
-  model.laws = sim::realise_laws(model.spec());
-  const Data probe(model);
-  sim::record_plant(*probe.plant, model.plant);
+  const scenario::Scenario& s = model.spec();
+  model.laws = sim::realise_laws(s);
+  expr::SymbolTable symbols;
+  define_symbols(s, symbols);
+  const std::unique_ptr<sim::ControlledPlant> plant = sim::make_plant(s, model.plant, symbols);
+  sim::record_plant(*plant, model.plant);
   for (int i = 1; i <= model.plant.axes; ++i) {
     for (const char* base : {"x", "v", "a", "xm", "vm", "F", "Fm"}) {
       model.trace_columns.push_back(base + std::to_string(i));
     }
   }
-  for (auto& extra : probe.extra_columns()) model.trace_columns.push_back(std::move(extra));
+  for (const auto& extra : model.plant.extra_columns) model.trace_columns.push_back(extra);
+  if (!s.controller.joint_space()) return;
+  for (auto& name : make_joint_controller_on(*plant, s, symbols)->columns()) {
+    model.trace_columns.push_back(std::move(name));
+  }
 }
 
 }  // namespace

@@ -28,28 +28,24 @@ Data::Data(const Model& model) {
   plant = sim::make_plant(s, model.plant, symbols);
   machine = std::make_unique<sim::StageMachine>(s, model.laws, symbols);
   plant_symbols.resize(slots.size() - static_cast<std::size_t>(kAxisSymbols * plant->axes()));
-  if (s.controller.joint_space()) attach_joint_controller(s);
+  if (!s.controller.joint_space()) return;
+  joint = make_joint_controller_on(*plant, s, symbols);
+  joint_plant = plant->joint_actuated();
 }
 
-void Data::attach_joint_controller(const scenario::Scenario& s) {
-  joint_plant = plant->joint_actuated();
-  if (!joint_plant || joint_plant->joints() != 2) {
+std::unique_ptr<sim::JointController> make_joint_controller_on(sim::ControlledPlant& plant,
+                                                               const scenario::Scenario& s,
+                                                               expr::SymbolTable& symbols) {
+  sim::JointActuated* joints = plant.joint_actuated();
+  if (!joints || joints->joints() != 2) {
     throw InputError("a joint-space controller needs a two-joint arm plant",
                      {s.file, s.controller.pointer, std::nullopt});
   }
-  std::vector<double> y0(static_cast<std::size_t>(plant->state_size()));
-  plant->initial_state(y0.data());
+  std::vector<double> y0(static_cast<std::size_t>(plant.state_size()));
+  plant.initial_state(y0.data());
   Eigen::Vector2d q0, qd0;
-  joint_plant->joint_state(y0.data(), q0.data(), qd0.data());
-  joint = sim::make_joint_controller(s, symbols, q0);
-}
-
-std::vector<std::string> Data::extra_columns() const {
-  std::vector<std::string> out = plant->extra_columns();
-  if (joint) {
-    for (auto& name : joint->columns()) out.push_back(std::move(name));
-  }
-  return out;
+  joints->joint_state(y0.data(), q0.data(), qd0.data());
+  return sim::make_joint_controller(s, symbols, q0);
 }
 
 void Data::publish(double t, const sim::Sensors& m, const sim::AxisCommandValues* c,

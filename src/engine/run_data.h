@@ -34,14 +34,16 @@ struct Data {
   // Throws InputError (placed in the scenario's file) for what compile() would refuse.
   explicit Data(const Model& model);
 
-  // The trace columns of the plant and the joint controller after the per-axis ones.
-  std::vector<std::string> extra_columns() const;
   // Binds t, the measurements and the commands in force to the expressions' names.
   void publish(double t, const sim::Sensors& m, const sim::AxisCommandValues* c, const double* y);
 
- private:
-  void attach_joint_controller(const scenario::Scenario& s);
 };
+
+// The joint-space controller of `s` on `plant`, started at the plant's initial joint position;
+// InputError when the plant takes no two-joint torques.
+std::unique_ptr<sim::JointController> make_joint_controller_on(sim::ControlledPlant& plant,
+                                                               const scenario::Scenario& s,
+                                                               expr::SymbolTable& symbols);
 
 // Names bound in a symbol table: t, ts, the parameters, the measured signals and every latch.
 void define_symbols(const scenario::Scenario& s, expr::SymbolTable& symbols);

@@ -29,6 +29,8 @@ std::string describe_state(const double* y, int n) {
 
 Simulation::Simulation(std::shared_ptr<const engine::Model> model) : model_(std::move(model)) {
   if (model_->refusal) throw *model_->refusal;
+  fresh_ = engine::placed_in(model_->spec(),
+                             [&] { return std::make_unique<engine::Data>(*model_); });
 }
 
 Simulation::Simulation(std::shared_ptr<const scenario::Scenario> scenario)
@@ -249,7 +251,9 @@ Outcome failure(Outcome::Status status, const std::string& what, const Integrato
 RunSummary Simulation::run(TraceSink* sink, int every) {
   const auto wall_start = std::chrono::steady_clock::now();
   const scenario::Scenario& s = model_->spec();
-  const auto state = engine::placed_in(s, [&] { return std::make_unique<engine::Data>(*model_); });
+  const std::unique_ptr<engine::Data> state =
+      fresh_ ? std::move(fresh_)
+             : engine::placed_in(s, [&] { return std::make_unique<engine::Data>(*model_); });
   ControlledPlant& plant = *state->plant;
   RunSummary summary;
 

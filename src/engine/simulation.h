@@ -17,11 +17,16 @@
 #include "engine/trace_sink.h"
 #include "scenario/scenario.h"
 
+namespace hic::engine {
+struct Data;  // engine/run_data.h
+}
+
 namespace hic::sim {
 
 class Simulation {
  public:
-  // Throws the model's refusal (engine/model.h) for a design that cannot be simulated.
+  // Throws the model's refusal (engine/model.h) for a design that cannot be simulated, and
+  // InputError for what only building a run's data meets (commands, guards).
   explicit Simulation(std::shared_ptr<const engine::Model> model);
   // Compiles the scenario first (engine::compile: throws InputError for designs that cannot
   // be simulated, naming the scenario's place).
@@ -42,6 +47,7 @@ class Simulation {
 
  private:
   std::shared_ptr<const engine::Model> model_;
+  std::unique_ptr<engine::Data> fresh_;  // built by the constructor, used by the first run()
 };
 
 }  // namespace hic::sim
