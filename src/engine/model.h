@@ -5,8 +5,8 @@
 //
 //   Scenario --compile--> Model (shared, const) --Data(model)--> Data --Simulation::run--> trace
 //
-// The Model holds the plant's compiled form (its URDF read once, its initial state solved
-// once, its column and final-value layout, its task inertia at x(0) for the design checks),
+// The Model holds the plant's compiled form (its URDF read once, its initial joint position
+// solved once, its column and final-value layout, its task inertia at x(0) for the checks),
 // the realised outer-loop laws (Zrem as discrete filters), the names the expressions read and
 // the trace's columns. Analysis, the sweep and the Python module read these instead of
 // re-deriving them from the scenario's plant variant.
@@ -29,17 +29,18 @@ struct Model {
   std::vector<std::string> symbols;        // measured names (scenario/symbols.h), per sample
   std::vector<std::string> trace_columns;  // after t and stage (docs/trace-format.md)
   // Why the scenario cannot be simulated (an unrealisable Zm, a Ze that does not split, a
-  // velocity expression without a position...), or none. The design checks and the analysis
-  // still read such a model; a Simulation refuses it with this error.
+  // joint-space controller on a plant without joint torques), or none. The design checks and
+  // the analysis still read such a model; a Simulation refuses it with this error (and itself
+  // refuses commands and guards that do not compile, building the first run's Data).
   std::optional<InputError> refusal;
 
   const scenario::Scenario& spec() const { return *scenario; }
   int axes() const { return plant.axes; }
 };
 
-// Compiles and so checks the scenario. Throws InputError, placed in the scenario's file, when
-// the plant cannot be compiled (a URDF that cannot be read, x(0) out of reach); records a
-// design that cannot be simulated in Model::refusal.
+// Compiles the scenario. Throws InputError, placed in the scenario's file, when the plant
+// cannot be compiled (a URDF that cannot be read, x(0) out of reach); records a design that
+// cannot be simulated in Model::refusal.
 std::shared_ptr<const Model> compile(std::shared_ptr<const scenario::Scenario> scenario);
 std::shared_ptr<const Model> compile(const scenario::Scenario& scenario);  // keeps a copy
 
