@@ -8,8 +8,8 @@ packages=(
   libeigen3-dev libsundials-dev libcli11-dev nlohmann-json3-dev libvalijson-dev libmuparser-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox python3-numpy python3-scipy
-  pybind11-dev python3-dev python3-pytest python3-pandas
-  liburdfdom-dev liborocos-kdl-dev
+  pybind11-dev python3-dev python3-pytest python3-pandas python3-hypothesis
+  liburdfdom-dev liborocos-kdl-dev libtinyxml-dev
   slurmctld slurmd munge
   clang libclang-rt-14-dev
 )

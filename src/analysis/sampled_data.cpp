@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <stdexcept>
 
 #include <Eigen/Eigenvalues>
 
@@ -449,7 +450,18 @@ std::vector<ScenarioPort> scenario_ports(const scenario::Scenario& s) {
     std::fill(masses.begin(), masses.end(), port->robot_mass);
   } else if (const auto* chain = std::get_if<scenario::SerialChainPlant>(&s.plant)) {
     // each task axis with the operational-space inertia Lambda_ii at the initial position
-    const auto lambda = serial_chain_task_inertia(*chain, s.initial_x);
+    std::vector<double> lambda;
+    try {
+      lambda = serial_chain_task_inertia(*chain, s.initial_x);
+    } catch (const std::domain_error& e) {
+      // The input's fault, not ours: the position is out of reach from the posture, or reached
+      // only where J D^-1 J^T is singular (no task inertia there).
+      throw InputError(std::string("the initial tool position has no operational-space "
+                                   "inertia: ") + e.what() +
+                           " (out of the chain's reach from the posture, or at a singular "
+                           "configuration)",
+                       {s.file, "/initial/x", std::nullopt});
+    }
     for (std::size_t i = 0; i < masses.size() && i < lambda.size(); ++i) masses[i] = lambda[i];
   } else {
     const auto& arm = std::get<scenario::ArmPlant>(s.plant);

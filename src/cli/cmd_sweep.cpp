@@ -14,6 +14,7 @@
 #include "cli/exit_codes.h"
 #include "cli/guarded.h"
 #include "common/error.h"
+#include "sweep/result_files.h"
 #include "sweep/slurm_script.h"
 #include "sweep/sweep_loader.h"
 #include "sweep/sweep_runner.h"
@@ -73,6 +74,11 @@ int run_sweep_command(const SweepOptions& o) {
     s.sweep_file = absolute(o.file);
     s.out_dir = absolute(out_dir);
     s.job_name = "hic-" + spec.name;
+    sweep::check_output_directory(out_dir, "-o");
+    const std::int64_t variants = sweep::count_variants(spec);
+    if (o.slurm_shards > variants)
+      throw InputError("--slurm-script " + std::to_string(o.slurm_shards) + ": the sweep has only " +
+                       std::to_string(variants) + " variants, fewer than the shards");
     s.shards = o.slurm_shards;
     s.cpus_per_task = o.cpus_per_task;
     s.partition = o.partition;

@@ -2,6 +2,7 @@
 
 #include <muParserError.h>
 
+#include <filesystem>
 #include <iostream>
 #include <new>
 #include <nlohmann/json.hpp>
@@ -34,6 +35,11 @@ int guarded(const std::function<int()>& body) {
   } catch (const nlohmann::json::parse_error& e) {
     std::cerr << "hic-sim: error: invalid JSON at byte " << e.byte << ": " << e.what() << '\n';
     return kExitBadInput;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // The operating system refused (permission, disk full, a read-only file system): inputs
+    // that name a wrong place are checked before, by the subcommands.
+    std::cerr << "hic-sim: I/O error: " << e.what() << '\n';
+    return kExitIoError;
   } catch (const std::exception& e) {
     std::cerr << "hic-sim: internal error (a bug in hic-sim; please report it with the command "
                  "and its input files): "

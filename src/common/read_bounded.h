@@ -8,6 +8,7 @@
 #include <string>
 
 #include "common/error.h"
+#include "common/path_check.h"
 
 namespace hic {
 
@@ -18,6 +19,7 @@ inline constexpr std::size_t kMaxInputFileBytes = std::size_t{64} << 20;  // 64 
 // opened, "cannot read the file" on a read error, and the bound when it is larger.
 inline std::string read_bounded(const std::string& path, const std::string& cannot_open,
                                 std::size_t limit = kMaxInputFileBytes) {
+  refuse_nul_in_path(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(cannot_open, Location{path, "", std::nullopt});
   std::string text;

@@ -4,6 +4,7 @@
 
 #include "algebra/polynomial.h"
 #include "common/error.h"
+#include "common/path_check.h"
 #include "model/urdf_chain.h"
 #include "io/json_document.h"
 #include "io/json_pointer.h"
@@ -189,6 +190,11 @@ SerialChainPlant read_serial_chain(const JsonObject& object, const Scenario& sce
   SerialChainPlant plant;
   plant.pointer = object.pointer();
   const std::string urdf = object.string("urdf");
+  try {
+    refuse_nul_in_path(urdf);
+  } catch (const InputError& e) {
+    reader.fail(object.pointer("urdf"), e.message());
+  }
   std::filesystem::path path(urdf);
   if (path.is_relative() && !scenario.file.empty()) {
     path = std::filesystem::path(scenario.file).parent_path() / path;

@@ -13,6 +13,7 @@
 #include <unordered_map>
 
 #include "common/error.h"
+#include "common/path_check.h"
 
 namespace hic {
 
@@ -212,6 +213,7 @@ class FileContent {
   explicit FileContent(const std::string& path) {
     const Location where{path, "", std::nullopt};
     const bool is_stdin = path == "-";
+    refuse_nul_in_path(path, "the trace path");
     const int fd = is_stdin ? STDIN_FILENO : ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) throw InputError(std::string("cannot open trace: ") + std::strerror(errno), where);
     struct stat info {};

@@ -16,6 +16,7 @@
 #include <stdexcept>
 
 #include "common/error.h"
+#include "common/path_check.h"
 
 namespace hic::io {
 
@@ -108,6 +109,7 @@ TraceWriter::TraceWriter(std::string path, std::vector<std::string> columns,
 }
 
 void TraceWriter::open_target(const std::vector<std::string>& inputs) {
+  refuse_nul_in_path(path_, "the trace path");
   target_ = follow_symlinks(path_);
   final_path_ = target_;
   struct stat info {};

@@ -9,4 +9,8 @@ target_sources(hic_model PRIVATE
   serial_chain.cpp
   surface_with_hole.cpp
   urdf_chain.cpp
+  urdf_validation.cpp
 )
+# TinyXML (urdfdom's parser, libtinyxml-dev) reads the raw URDF values urdfdom drops.
+find_library(HIC_TINYXML_LIBRARY tinyxml REQUIRED)
+target_link_libraries(hic_model PRIVATE ${HIC_TINYXML_LIBRARY})

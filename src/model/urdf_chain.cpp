@@ -12,6 +12,7 @@
 #include "common/did_you_mean.h"
 #include "common/error.h"
 #include "common/read_bounded.h"
+#include "model/urdf_validation.h"
 
 namespace hic::model {
 namespace {
@@ -157,6 +158,7 @@ urdf::LinkConstSharedPtr named_link(const urdf::ModelInterface& robot, const std
 
 UrdfChain urdf_chain_from_text(const std::string& urdf_text, const std::string& base,
                                const std::string& tip, const std::string& source) {
+  check_urdf_text(urdf_text, source);  // before any parser: nesting, size, entities
   urdf::ModelInterfaceSharedPtr robot;
   {
     CapturedLog log;
@@ -166,6 +168,8 @@ UrdfChain urdf_chain_from_text(const std::string& urdf_text, const std::string& 
                          (log.text().empty() ? std::string() : ": " + log.text()));
     }
   }
+  check_urdf_values(urdf_text, source);
+  check_urdf_tree(*robot, source);
   named_link(*robot, base, "base", source);
   auto link = named_link(*robot, tip, "tip", source);
 

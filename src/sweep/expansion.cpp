@@ -1,7 +1,11 @@
 #include "sweep/expansion.h"
 
+#include <string_view>
+#include <unordered_map>
+
 #include "common/error.h"
 #include "expr/expression.h"
+#include "io/dependency_order.h"
 
 namespace hic::sweep {
 
@@ -19,6 +23,27 @@ Expansion::Expansion(const SweepSpec& spec, std::vector<scenario::ParameterMap> 
   }
   const std::int64_t samples = spec.random.parameters.empty() ? 1 : spec.random.samples;
   size_ = static_cast<std::int64_t>(spec.scenarios.size()) * grid_points_ * samples;
+  order_derived();
+}
+
+// uses[k]: the derived parameters expression k names. Linear in the expressions' length.
+void Expansion::order_derived() {
+  const auto& derived = spec_->derived;
+  std::unordered_map<std::string_view, std::size_t> index;
+  for (std::size_t k = 0; k < derived.size(); ++k) index.emplace(derived[k].name, k);
+  std::vector<std::vector<std::size_t>> uses(derived.size());
+  for (std::size_t k = 0; k < derived.size(); ++k) {
+    for (const std::string_view name : io::identifiers_in(derived[k].expression)) {
+      if (const auto it = index.find(name); it != index.end()) uses[k].push_back(it->second);
+    }
+  }
+  const io::DependencyOrder order = io::dependency_order(uses);
+  if (order.cycle) {
+    const auto& d = derived[*order.cycle];
+    throw InputError("derived parameter '" + d.name + "' depends on itself",
+                     {spec_->file, d.pointer, std::nullopt});
+  }
+  derived_order_ = order.order;
 }
 
 Variant Expansion::variant(std::int64_t index) const {
@@ -45,57 +70,23 @@ Variant Expansion::variant(std::int64_t index) const {
     v.values.push_back(draws_.value(p, sample));
   if (spec_->derived.empty()) return v;
 
-  // Derived values read the base scenario's parameters, the swept ones and other derived ones
-  // (evaluated in dependency order, like the scenario's own expression parameters).
+  // Derived values read the base scenario's parameters, the swept ones and other derived ones,
+  // evaluated in dependency order (the order of the scenario's own expression parameters,
+  // io/dependency_order.h): each expression sees only derived values computed before it.
   expr::SymbolTable symbols;
   for (const auto& [name, value] : base_[v.scenario]) symbols.define(name, value);
   for (std::size_t k = 0; k < v.values.size(); ++k) symbols.define(names_[k], v.values[k]);
   const std::size_t first = v.values.size();
   v.values.resize(names_.size());
-  std::vector<bool> done(spec_->derived.size(), false);
-  std::vector<std::string> pending;
-  for (const auto& d : spec_->derived) pending.push_back(d.name);
-  // A derived name shadows the base value it overrides: it is unknown until evaluated.
-  std::size_t left = spec_->derived.size();
-  while (left > 0) {
-    bool progress = false;
-    for (std::size_t k = 0; k < spec_->derived.size(); ++k) {
-      if (done[k]) continue;
-      const auto& d = spec_->derived[k];
-      expr::SymbolTable visible;
-      for (const auto& name : symbols.names()) {
-        bool pending_name = false;
-        for (std::size_t j = 0; j < spec_->derived.size(); ++j)
-          pending_name = pending_name || (!done[j] && spec_->derived[j].name == name);
-        if (!pending_name) visible.define(name, *symbols.find(name));
-      }
-      try {
-        const expr::Expression e(d.expression, visible);
-        const double value = e.evaluate();
-        v.values[first + k] = value;
-        symbols.define(d.name, value);
-        done[k] = true;
-        --left;
-        progress = true;
-      } catch (const InputError&) {
-        // Not yet: it reads a derived value still pending (or is wrong; reported below).
-      }
+  for (const std::size_t k : derived_order_) {
+    const auto& d = spec_->derived[k];
+    try {
+      const expr::Expression e(d.expression, symbols);
+      v.values[first + k] = e.evaluate();
+    } catch (const InputError& error) {
+      throw error.within(spec_->file, d.pointer);
     }
-    if (!progress) {
-      for (std::size_t k = 0; k < spec_->derived.size(); ++k) {
-        if (done[k]) continue;
-        const auto& d = spec_->derived[k];
-        expr::SymbolTable all;
-        for (const auto& name : symbols.names()) all.define(name, *symbols.find(name));
-        try {
-          const expr::Expression e(d.expression, all);
-        } catch (const InputError& error) {
-          throw error.within(spec_->file, d.pointer);
-        }
-        throw InputError("derived parameter '" + d.name + "' depends on itself",
-                         {spec_->file, d.pointer, std::nullopt});
-      }
-    }
+    symbols.define(d.name, v.values[first + k]);
   }
   return v;
 }

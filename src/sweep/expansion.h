@@ -25,6 +25,7 @@ struct Variant {
 
 class Expansion {
  public:
+  // Throws InputError when a derived parameter depends on itself (through others).
   // `base_parameters[k]` are the parameters of scenarios[k] as loaded without overrides: the
   // values derived expressions may read besides the swept ones.
   Expansion(const SweepSpec& spec, std::vector<scenario::ParameterMap> base_parameters);
@@ -44,6 +45,10 @@ class Expansion {
   std::vector<std::string> names_;
   std::int64_t grid_points_ = 1;
   std::int64_t size_ = 0;
+  std::vector<std::size_t> derived_order_;  // indices into spec.derived, dependencies first
+
+  // Throws InputError at a derived parameter that depends on itself.
+  void order_derived();
 };
 
 }  // namespace hic::sweep

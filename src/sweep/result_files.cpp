@@ -1,6 +1,8 @@
 #include "sweep/result_files.h"
 
+#include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -10,7 +12,9 @@
 #include <nlohmann/json.hpp>
 
 #include "common/error.h"
+#include "common/interrupt.h"
 #include "io/json_document.h"
+#include "sweep/sweep_spec.h"
 
 namespace hic::sweep {
 
@@ -33,11 +37,55 @@ void write_text(const std::string& path, const std::string& text) {
   if (ec) throw IoError("cannot rename '" + temp + "' to '" + path + "': " + ec.message());
 }
 
+// The counts of a meta.json bound every loop of merge and resume: check them first.
+void check_counts(const ResultMeta& m, const std::string& path) {
+  const auto fail = [&](const std::string& what) {
+    throw InputError("not a sweep result description: " + what, {path, "", {}});
+  };
+  if (m.variants < 0 || m.variants > kMaxVariants)
+    fail("\"variants\": " + std::to_string(m.variants) + " is not a count from 0 to " +
+         std::to_string(kMaxVariants));
+  if (m.shards < 1 || m.shards > std::max<std::int64_t>(1, m.variants))
+    fail("\"shards\": " + std::to_string(m.shards) + " is not from 1 to the variants (" +
+         std::to_string(m.variants) + ")");
+  if (m.shard < 0 || m.shard >= m.shards)
+    fail("\"shard\": " + std::to_string(m.shard) + " is not from 0 to shards - 1");
+  const std::int64_t slice = m.variants > m.shard ? (m.variants - m.shard - 1) / m.shards + 1 : 0;
+  if (m.rows < 0 || m.rows > slice)
+    fail("\"rows\": " + std::to_string(m.rows) + " is not from 0 to the slice's " +
+         std::to_string(slice) + " variants");
+}
+
 }  // namespace
 
 ResultPaths ResultPaths::in(const std::string& dir, const std::string& stem) {
   const std::filesystem::path base = std::filesystem::path(dir) / stem;
   return {base.string() + ".csv", base.string() + ".jsonl", base.string() + ".meta.json"};
+}
+
+void check_output_directory(const std::string& dir, const std::string& option) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path path = fs::absolute(dir.empty() ? fs::path(".") : fs::path(dir), ec);
+  if (ec) throw IoError("cannot resolve " + option + " '" + dir + "': " + ec.message());
+  for (fs::path p = path; !p.empty(); p = p.parent_path()) {
+    const fs::file_status status = fs::status(p, ec);
+    if (status.type() == fs::file_type::not_found) {
+      if (p == p.parent_path()) break;
+      continue;
+    }
+    if (status.type() == fs::file_type::none)
+      throw IoError("cannot access '" + p.string() + "': " + ec.message());
+    // The nearest existing ancestor must be a directory: what lies below it the run creates.
+    if (status.type() != fs::file_type::directory) {
+      throw InputError(option + " '" + dir + "': " +
+                       (p == path ? std::string("is not a directory")
+                                  : "'" + p.string() + "' is not a directory") +
+                       "; a sweep writes a directory of results (results.csv, results.jsonl, "
+                       "results.meta.json)");
+    }
+    break;
+  }
 }
 
 std::string shard_stem(std::int64_t shard, std::int64_t shards) {
@@ -65,13 +113,16 @@ ResultMeta read_meta(const std::string& path) {
     meta.shards = j.at("shards").get<std::int64_t>();
     meta.rows = j.at("rows").get<std::int64_t>();
     meta.complete = j.at("complete").get<bool>();
+    check_counts(meta, path);
     return meta;
+  } catch (const InputError&) {
+    throw;
   } catch (const std::exception& e) {
     throw InputError(std::string("not a sweep result description: ") + e.what(), {path, "", {}});
   }
 }
 
-LineIndex index_lines(const std::string& path, bool has_header) {
+LineIndex index_lines(const std::string& path, bool has_header, std::int64_t max_rows) {
   std::ifstream in(path, std::ios::binary);
   if (!in) io_fail("read", path);
   LineIndex index;
@@ -84,6 +135,10 @@ LineIndex index_lines(const std::string& path, bool has_header) {
       index.header = line;
       first = false;
     } else {
+      if (static_cast<std::int64_t>(index.starts.size()) >= max_rows)
+        throw InputError("more than the " + std::to_string(max_rows) +
+                             " rows its slice of the sweep holds",
+                         {path, "", {}});
       index.starts.push_back(offset);
     }
     offset += line.size() + 1;
@@ -146,15 +201,15 @@ void ResultAppender::close() {
 }
 
 std::int64_t row_index(const std::string& line) {
-  try {
-    return std::stoll(line.substr(0, line.find(',')));
-  } catch (const std::exception&) {
-    return -1;
-  }
+  const std::size_t comma = std::min(line.find(','), line.size());
+  std::int64_t index = -1;
+  const auto [end, error] = std::from_chars(line.data(), line.data() + comma, index);
+  if (comma == 0 || error != std::errc() || end != line.data() + comma || index < 0) return -1;
+  return index;
 }
 
 std::vector<RowRun> sorted_runs(const ResultPaths& paths, const LineIndex& csv,
-                                const LineIndex& jsonl) {
+                                const LineIndex& jsonl, const RowRange& range) {
   std::vector<RowRun> runs;
   std::ifstream in(paths.csv, std::ios::binary);
   if (!in) io_fail("read", paths.csv);
@@ -164,6 +219,14 @@ std::vector<RowRun> sorted_runs(const ResultPaths& paths, const LineIndex& csv,
   for (std::size_t k = 0; k < csv.starts.size(); ++k) {
     std::getline(in, line);
     const std::int64_t index = row_index(line);
+    if (index < 0 || index >= range.variants || index % range.shards != range.shard) {
+      throw InputError("row " + std::to_string(k + 1) + ": the index '" +
+                           line.substr(0, std::min<std::size_t>(line.find(','), 40)) +
+                           "' is not a variant of this file's slice (" +
+                           std::to_string(range.shard) + " of " + std::to_string(range.shards) +
+                           ", " + std::to_string(range.variants) + " variants)",
+                       {paths.csv, "", {}});
+    }
     if (runs.empty() || index < previous)
       runs.push_back({paths.csv, paths.jsonl, csv.starts[k], jsonl.starts[k], 0});
     ++runs.back().count;
@@ -205,17 +268,26 @@ std::int64_t merge_runs(const std::vector<RowRun>& runs, const std::string& head
     cursors.push_back(std::move(c));
   }
   const ResultPaths temp{out.csv + ".merge", out.jsonl + ".merge", ""};
+  const auto remove_temp = [&] {
+    std::error_code ec;
+    std::filesystem::remove(temp.csv, ec);
+    std::filesystem::remove(temp.jsonl, ec);
+  };
   std::int64_t rows = 0;
-  {
+  try {
     ResultAppender writer(temp, header + "\n", false);
     std::int64_t last = -1;
     const RowRun* last_run = nullptr;
     while (!heap.empty()) {
       Cursor* c = heap.top();
       heap.pop();
-      if (c->index == last) {
+      if (c->index == last && last_run != nullptr) {
         throw InputError("variant " + std::to_string(last) + " appears twice (in " +
                          last_run->csv + " and " + c->run->csv + ")");
+      }
+      if (rows % 4096 == 0 && interrupt_requested()) {
+        remove_temp();
+        return -1;
       }
       last = c->index;
       last_run = c->run;
@@ -224,6 +296,9 @@ std::int64_t merge_runs(const std::vector<RowRun>& runs, const std::string& head
       if (c->next()) heap.push(c);
     }
     writer.close();
+  } catch (...) {
+    remove_temp();
+    throw;
   }
   for (const auto& [from, to] : {std::pair{temp.csv, out.csv}, std::pair{temp.jsonl, out.jsonl}}) {
     std::error_code ec;

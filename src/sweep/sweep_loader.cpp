@@ -4,12 +4,16 @@
 #include <limits>
 #include <filesystem>
 #include <set>
+#include <variant>
 
 #include "common/did_you_mean.h"
+#include "common/read_bounded.h"
+#include "io/input_limits.h"
 #include "io/json_document.h"
 #include "io/json_fields.h"
 #include "io/json_pointer.h"
 #include "io/scenario_loader.h"
+#include "scenario/scenario.h"
 #include "sweep/fingerprint.h"
 
 namespace hic::sweep {
@@ -29,6 +33,9 @@ const std::vector<std::string> kTopKeys = {"$schema", "name",    "description", 
 constexpr std::int64_t kMaxSeed = std::numeric_limits<std::int64_t>::max();
 constexpr std::int64_t kMaxSamples = 100'000'000;
 constexpr std::int64_t kMaxEvery = 1'000'000'000;
+// Values a sweep keeps in memory whatever its variant count: every grid value and every
+// Latin-hypercube stratum (80 MB of doubles at most; a real grid has a few hundred).
+constexpr std::int64_t kMaxStoredValues = 10'000'000;
 
 const std::vector<std::string> kMetricNames = {"outcome", "stages", "final", "stage_metrics",
                                                "duality", "wall_time"};
@@ -86,7 +93,8 @@ std::vector<BaseScenario> read_bases(const JsonObject& top, const std::string& b
 
 // [low, high, n] of linspace / logspace.
 std::vector<double> read_spacing(const JsonReader& reader, const nlohmann::json& value,
-                                 const std::string& pointer, bool geometric) {
+                                 const std::string& pointer, bool geometric,
+                                 std::int64_t room) {
   const auto& items = reader.array(value, pointer, 3);
   if (items.size() != 3) reader.fail(pointer, "expected [low, high, count]");
   const double low = reader.number(items[0], json_pointer_append(pointer, 0));
@@ -95,6 +103,10 @@ std::vector<double> read_spacing(const JsonReader& reader, const nlohmann::json&
       items[2].get<std::int64_t>() > kMaxSamples)
     reader.fail(json_pointer_append(pointer, 2), "the count is an integer >= 1 (and <= 1e8)");
   const auto n = items[2].get<std::int64_t>();
+  if (n > room)
+    reader.fail(json_pointer_append(pointer, 2), "the grid holds more than " +
+                                                     std::to_string(kMaxStoredValues) +
+                                                     " values in all (the limit)");
   if (geometric && (low <= 0 || high <= 0))
     reader.fail(pointer, "logspace needs low > 0 and high > 0");
   std::vector<double> values;
@@ -109,7 +121,8 @@ std::vector<double> read_spacing(const JsonReader& reader, const nlohmann::json&
 }
 
 GridParameter read_grid_parameter(const JsonReader& reader, const std::string& name,
-                                  const nlohmann::json& value, const std::string& pointer) {
+                                  const nlohmann::json& value, const std::string& pointer,
+                                  std::int64_t room) {
   const JsonObject p(reader, value, pointer, {"values", "linspace", "logspace"},
                      "a grid parameter");
   if (p.json().size() != 1)
@@ -119,10 +132,13 @@ GridParameter read_grid_parameter(const JsonReader& reader, const std::string& n
     reader.array(p.require("values"), p.pointer("values"), 1);
     g.values = reader.numbers(p.require("values"), p.pointer("values"));
   } else if (p.has("linspace")) {
-    g.values = read_spacing(reader, p.require("linspace"), p.pointer("linspace"), false);
+    g.values = read_spacing(reader, p.require("linspace"), p.pointer("linspace"), false, room);
   } else {
-    g.values = read_spacing(reader, p.require("logspace"), p.pointer("logspace"), true);
+    g.values = read_spacing(reader, p.require("logspace"), p.pointer("logspace"), true, room);
   }
+  if (static_cast<std::int64_t>(g.values.size()) > room)
+    reader.fail(pointer, "the grid holds more than " + std::to_string(kMaxStoredValues) +
+                             " values in all (the limit)");
   return g;
 }
 
@@ -137,8 +153,12 @@ void read_grid(const JsonObject& top, SweepSpec& spec) {
   const std::string at = grid.pointer("parameters");
   if (!params.is_object() || params.empty())
     reader.fail(at, "expected a non-empty object of parameters, got " + io::json_kind(params));
-  for (const auto& [name, value] : params.items())
-    spec.grid.push_back(read_grid_parameter(reader, name, value, io::json_pointer_append(at, name)));
+  std::int64_t stored = 0;
+  for (const auto& [name, value] : params.items()) {
+    const std::string name_at = io::json_pointer_append(at, name);
+    spec.grid.push_back(read_grid_parameter(reader, name, value, name_at, kMaxStoredValues - stored));
+    stored += static_cast<std::int64_t>(spec.grid.back().values.size());
+  }
   if (spec.combine == SweepSpec::Combine::Zip) {
     for (const auto& g : spec.grid) {
       if (g.values.size() != spec.grid.front().values.size()) {
@@ -200,6 +220,11 @@ void read_random(const JsonObject& top, SweepSpec& spec) {
   for (const auto& [name, value] : params.items())
     spec.random.parameters.push_back(
         read_random_parameter(reader, name, value, io::json_pointer_append(at, name)));
+  const auto strata = static_cast<std::int64_t>(spec.random.parameters.size());
+  if (spec.random.latin_hypercube && strata > kMaxStoredValues / spec.random.samples)
+    reader.fail(random.pointer("samples"), "a Latin hypercube keeps samples x parameters strata; "
+                                           "at most " + std::to_string(kMaxStoredValues) +
+                                           " are allowed");
 }
 
 void read_derived(const JsonObject& top, SweepSpec& spec) {
@@ -250,6 +275,52 @@ void read_options(const JsonObject& top, SweepSpec& spec) {
   }
 }
 
+// The name is also the default output directory `<name>-sweep` and the Slurm job name: it
+// must stay one directory entry of the working directory, whoever wrote the file.
+void check_sweep_name(const JsonReader& reader, const std::string& name, const std::string& at) {
+  if (name.size() > io::kMaxScenarioNameLength)
+    reader.fail(at, "a sweep name has at most " + std::to_string(io::kMaxScenarioNameLength) +
+                        " characters, got " + std::to_string(name.size()));
+  for (const char c : name) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f)
+      reader.fail(at, "a sweep name holds no control character (it names the output directory "
+                      "and the Slurm job)");
+    if (c == '/' || c == '\\')
+      reader.fail(at, "a sweep name holds no '/' or '\\': it names the output directory "
+                      "<name>-sweep, which stays in the working directory");
+  }
+  if (name.find("..") != std::string::npos || name.front() == '.' || name.front() == '-')
+    reader.fail(at, "a sweep name starts with neither '.' nor '-' and holds no '..' (it names "
+                    "the output directory <name>-sweep)");
+}
+
+}  // namespace
+
+std::int64_t count_variants(const SweepSpec& spec) {
+  std::vector<std::pair<std::int64_t, std::string>> factors;  // count, what
+  factors.emplace_back(static_cast<std::int64_t>(spec.scenarios.size()), "scenarios");
+  if (spec.combine == SweepSpec::Combine::Product) {
+    for (const auto& g : spec.grid)
+      factors.emplace_back(static_cast<std::int64_t>(g.values.size()), "values of '" + g.name + "'");
+  } else if (!spec.grid.empty()) {
+    factors.emplace_back(static_cast<std::int64_t>(spec.grid.front().values.size()), "zipped values");
+  }
+  if (!spec.random.parameters.empty()) factors.emplace_back(spec.random.samples, "random samples");
+  std::int64_t count = 1;
+  for (const auto& [n, what] : factors) {
+    if (n > kMaxVariants / count) {
+      throw InputError("the sweep has more than " + std::to_string(kMaxVariants) +
+                           " variants (the limit; at the " + what + "): split it into several sweeps",
+                       {spec.file, "", std::nullopt});
+    }
+    count *= n;
+  }
+  return count;
+}
+
+namespace {
+
 // Names swept twice, and names no base scenario defines, are errors at their pointers.
 void check_names(const JsonReader& reader, const SweepSpec& spec) {
   std::set<std::string> seen;
@@ -284,6 +355,7 @@ SweepSpec parse_sweep(const nlohmann::json& document, const std::string& file_la
   spec.file = file_label;
   if (top.has("$schema")) top.string("$schema");
   spec.name = reader.nonempty_string(top.require("name"), top.pointer("name"));
+  check_sweep_name(reader, spec.name, top.pointer("name"));
   spec.description = top.string_or("description", "");
   spec.scenarios = read_bases(top, base_dir);
   read_grid(top, spec);
@@ -291,11 +363,18 @@ SweepSpec parse_sweep(const nlohmann::json& document, const std::string& file_la
   read_derived(top, spec);
   read_options(top, spec);
   check_names(reader, spec);
+  (void)count_variants(spec);
   // Each base must load as it is: its own errors are reported once, here, not per variant.
-  for (const auto& base : spec.scenarios) io::parse_scenario(base.document, base.file);
   Fingerprint hash;
   hash.add(document.dump());
-  for (const auto& base : spec.scenarios) hash.add(base.document.dump());
+  for (const auto& base : spec.scenarios) {
+    const scenario::Scenario loaded = io::parse_scenario(base.document, base.file);
+    hash.add(base.document.dump());
+    // Every file a variant reads decides its rows: a URDF edited between two runs of a
+    // sweep must not let --resume or merge join rows of two robots.
+    if (const auto* chain = std::get_if<scenario::SerialChainPlant>(&loaded.plant))
+      hash.add(read_bounded(chain->urdf, "cannot read the URDF file"));
+  }
   spec.fingerprint = hash.value();
   return spec;
 }

@@ -17,4 +17,8 @@ SweepSpec load_sweep(const std::string& path);
 SweepSpec parse_sweep(const nlohmann::json& document, const std::string& file_label,
                       const std::string& base_dir);
 
+// Scenarios x grid points x random samples, multiplied factor by factor against the bound so
+// that no product overflows: InputError above kMaxVariants. parse_sweep has checked it.
+std::int64_t count_variants(const SweepSpec& spec);
+
 }  // namespace hic::sweep

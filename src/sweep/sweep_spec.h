@@ -10,6 +10,10 @@
 
 namespace hic::sweep {
 
+// At most this many variants in a sweep (scenarios x grid points x random samples), checked
+// before any count is multiplied: 10^9 runs of even a millisecond each are 11 days of CPU.
+inline constexpr std::int64_t kMaxVariants = 1'000'000'000;
+
 // One base scenario: a file (path relative to the sweep file) or an inline object.
 struct BaseScenario {
   std::string label;        // the `scenario` column when there are several; else the name

@@ -6,6 +6,7 @@
 #include "common/error.h"
 #include "engine/simulation.h"
 #include "expr/symbol_table.h"
+#include "io/run_size.h"
 #include "io/scenario_loader.h"
 #include "io/trace_writer.h"
 #include "plants/plant_factory.h"
@@ -56,6 +57,21 @@ class TraceFileSink : public sim::TraceSink {
 };
 
 std::string axis_name(const char* what, std::size_t i) { return what + std::to_string(i + 1); }
+
+// A variant is a run: the size limits of `hic-sim run` (io/run_size.h) hold for it too, so a
+// typo'd duration in one variant is an "invalid" row, not terabytes of trace.
+void check_run_size(const scenario::Scenario& s, std::size_t columns, int every, bool trace) {
+  const io::RunSize size = io::estimate_run_size(s, columns, every, trace);
+  if (size.within_limits()) return;
+  throw InputError("a run of " + std::to_string(s.duration) + " s at " +
+                       std::to_string(s.controller.sample_rate) + " Hz is " +
+                       std::to_string(size.samples) + " controller samples" +
+                       (trace ? " with up to " + std::to_string(size.trace_bytes / 1e9) +
+                                    " GB of trace"
+                              : std::string()) +
+                       ", above the run size limits (docs/reliability.md)",
+                   Location{s.file, "/duration", std::nullopt});
+}
 
 }  // namespace
 
@@ -175,6 +191,7 @@ void VariantRunner::fill_run(const Variant& v, RowBuilder& row, const std::strin
     }
   }
   sim::Simulation simulation(scenario);
+  check_run_size(*scenario, simulation.trace_columns().size(), spec_->trace.every, !trace_dir.empty());
   std::unique_ptr<io::TraceWriter> trace;
   if (!trace_dir.empty()) {
     trace = std::make_unique<io::TraceWriter>(

@@ -4,12 +4,15 @@
 #    file through the same entry point; CTest runs it (label "fuzz"), a few seconds in all.
 #  - HIC_SIM_FUZZ=ON (clang only, scripts/fuzz.sh): fuzz_<name>, linked with libFuzzer under
 #    ASan + UBSan, the whole project instrumented by the top-level CMakeLists.txt.
-set(HIC_FUZZ_HARNESSES impedance expression scenario trace sweep)
+set(HIC_FUZZ_HARNESSES impedance expression scenario trace sweep urdf slurm merge)
 set(HIC_FUZZ_LIBS_impedance hic_algebra)
 set(HIC_FUZZ_LIBS_expression hic_expr)
 set(HIC_FUZZ_LIBS_scenario hic_io)
 set(HIC_FUZZ_LIBS_trace hic_io hic_analysis)
 set(HIC_FUZZ_LIBS_sweep hic_sweep)
+set(HIC_FUZZ_LIBS_urdf hic_model)
+set(HIC_FUZZ_LIBS_slurm hic_sweep)
+set(HIC_FUZZ_LIBS_merge hic_sweep)
 
 # The sweep harness resolves relative base scenarios against the shipped sweeps' folder.
 set(HIC_FUZZ_DEFINITIONS HIC_FUZZ_SWEEP_DIR="${PROJECT_SOURCE_DIR}/scenarios/sweeps")

@@ -4,3 +4,4 @@ hic_add_gtest(NAME test_model_serial_chain SOURCES serial_chain_test.cpp urdf_ch
               articulated_chain_test.cpp
               LIBS hic_model)
 hic_add_gtest(NAME test_model_point_contact SOURCES point_contact_test.cpp LIBS hic_model)
+hic_add_gtest(NAME test_model_urdf_validation SOURCES urdf_validation_test.cpp LIBS hic_model)

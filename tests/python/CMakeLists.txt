@@ -3,7 +3,7 @@
 if(NOT HIC_SIM_PYTHON)
   return()
 endif()
-foreach(name scenario run duality analyze diff)
+foreach(name scenario run duality analyze diff properties)
   add_test(NAME python.${name}
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py)

@@ -9,3 +9,8 @@ add_test(NAME sweep_slurm
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(sweep_slurm PROPERTIES LABELS slurm TIMEOUT 240 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 hic_add_gtest(NAME test_sweep_lib SOURCES test_sweep_lib.cpp LIBS hic_sweep)
+hic_add_gtest(NAME test_sweep_limits SOURCES test_sweep_limits.cpp LIBS hic_sweep)
+add_test(NAME cli_sweep_hostile
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_hostile.sh $<TARGET_FILE:hic-sim>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_sweep_hostile PROPERTIES LABELS cli TIMEOUT 120)

@@ -124,9 +124,9 @@ TEST(Expansion, ZipAndRandomSamples) {
 TEST(Expansion, DerivedCycleIsAnErrorAtItsPointer) {
   const SweepSpec spec = spec_of(R"({"name": "t", "scenario": "fig5_resistive_position.json",
       "derived": {"B": "K + 1", "K": "B + 1"}})");
-  const Expansion e(spec, {{{"B", 1.0}, {"K", 1.0}}});
   try {
-    e.variant(0);
+    // Found when the expansion is built, before any variant (io/dependency_order.h).
+    const Expansion e(spec, {{{"B", 1.0}, {"K", 1.0}}});
     FAIL() << "no error";
   } catch (const InputError& error) {
     EXPECT_EQ(error.where().pointer, "/derived/B");

@@ -1,0 +1,14 @@
+<?xml version="1.0"?>
+<!-- A chain with a floating joint: refused by the serial_chain plant (docs/serial-chain.md). -->
+<robot name="floating">
+  <link name="base"/>
+  <joint name="j1" type="revolute">
+    <parent link="base"/><child link="l1"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="10" velocity="1"/>
+  </joint>
+  <link name="l1"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+  <joint name="j2" type="floating">
+    <parent link="l1"/><child link="l2"/>
+  </joint>
+  <link name="l2"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+</robot>
