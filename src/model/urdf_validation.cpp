@@ -270,7 +270,7 @@ void check_urdf_values(const std::string& text, const std::string& source) {
     check_joint(*joint, source);
 }
 
-void check_urdf_tree(const urdf::ModelInterface& robot, const std::string& source) {
+void check_urdf_tree(urdf::ModelInterface& robot, const std::string& source) {
   // Walk up from every link, marking the path; meeting the path again is a loop. Each link is
   // walked once (Done), so this is linear in the links.
   enum class State { OnPath, Done };
@@ -282,6 +282,12 @@ void check_urdf_tree(const urdf::ModelInterface& robot, const std::string& sourc
       const auto it = state.find(name);
       if (it != state.end()) {
         if (it->second == State::OnPath) {
+          // urdfdom's links own their children (shared_ptr): a loop is a reference cycle that
+          // would leak the whole model; cut it before the model is dropped.
+          for (auto& [unused_name, l] : robot.links_) {
+            l->child_links.clear();
+            l->child_joints.clear();
+          }
           refuse(source, "kinematic loop: link '" + name + "' is its own ancestor (a URDF "
                          "describes a tree: each link has at most one parent joint)");
         }

@@ -30,6 +30,7 @@ inline constexpr std::size_t kMaxUrdfElements = 1'000'000;  // the PUMA's has ab
 // Each throws hic::InputError at `source` (the file) naming the element or position.
 void check_urdf_text(const std::string& text, const std::string& source);
 void check_urdf_values(const std::string& text, const std::string& source);
-void check_urdf_tree(const urdf::ModelInterface& robot, const std::string& source);
+// Non-const: on a loop it cuts urdfdom's shared_ptr cycle (which would leak the model).
+void check_urdf_tree(urdf::ModelInterface& robot, const std::string& source);
 
 }  // namespace hic::model
