@@ -158,7 +158,8 @@ urdf::LinkConstSharedPtr named_link(const urdf::ModelInterface& robot, const std
 
 UrdfChain urdf_chain_from_text(const std::string& urdf_text, const std::string& base,
                                const std::string& tip, const std::string& source) {
-  check_urdf_text(urdf_text, source);  // before any parser: nesting, size, entities
+  check_urdf_text(urdf_text, source);    // before any parser: nesting, size, entities
+  check_urdf_values(urdf_text, source);  // before urdfdom: the values it drops, loops
   urdf::ModelInterfaceSharedPtr robot;
   {
     CapturedLog log;
@@ -168,7 +169,6 @@ UrdfChain urdf_chain_from_text(const std::string& urdf_text, const std::string& 
                          (log.text().empty() ? std::string() : ": " + log.text()));
     }
   }
-  check_urdf_values(urdf_text, source);
   check_urdf_tree(*robot, source);
   named_link(*robot, base, "base", source);
   auto link = named_link(*robot, tip, "tip", source);

@@ -265,9 +265,38 @@ void check_urdf_values(const std::string& text, const std::string& source) {
          inertial = inertial->NextSiblingElement("inertial"))
       check_inertial(*inertial, where, source);
   }
+  // child link -> parent link of every joint, as written: a loop found here never reaches
+  // urdfdom, whose model leaks its shared_ptr cycle when it refuses the file itself.
+  std::unordered_map<std::string, std::string> parent_of;
   for (const TiXmlElement* joint = robot->FirstChildElement("joint"); joint != nullptr;
-       joint = joint->NextSiblingElement("joint"))
+       joint = joint->NextSiblingElement("joint")) {
     check_joint(*joint, source);
+    const TiXmlElement* parent = joint->FirstChildElement("parent");
+    const TiXmlElement* child = joint->FirstChildElement("child");
+    const char* p = parent == nullptr ? nullptr : parent->Attribute("link");
+    const char* c = child == nullptr ? nullptr : child->Attribute("link");
+    if (p != nullptr && c != nullptr) parent_of.emplace(c, p);
+  }
+  enum class State { OnPath, Done };
+  std::unordered_map<std::string, State> state;
+  for (const auto& [start, unused] : parent_of) {
+    std::vector<std::string> path;
+    for (std::string name = start;;) {
+      const auto it = state.find(name);
+      if (it != state.end()) {
+        if (it->second == State::OnPath)
+          refuse(source, "kinematic loop: link '" + name + "' is its own ancestor (a URDF "
+                         "describes a tree: each link has at most one parent joint)");
+        break;
+      }
+      state[name] = State::OnPath;
+      path.push_back(name);
+      const auto up = parent_of.find(name);
+      if (up == parent_of.end()) break;
+      name = up->second;
+    }
+    for (const auto& n : path) state[n] = State::Done;
+  }
 }
 
 void check_urdf_tree(urdf::ModelInterface& robot, const std::string& source) {

@@ -120,11 +120,10 @@ TEST(UrdfValidation, EveryInertialValueIsUsedAsWrittenOrRefused) {
 TEST(UrdfValidation, JointValuesAreCheckedAndAZeroAxisRefused) {
   EXPECT_HAS(error_of(robot(std::string(R"(<mass value="1"/>)") + kInertia, "0 0 0")),
              R"(<joint name="j2" type="revolute"><axis xyz>: the axis of a moving joint must not be zero)");
-  // (urdfdom refuses these itself, naming the joint and the axis.)
   EXPECT_HAS(error_of(robot(std::string(R"(<mass value="1"/>)") + kInertia, "0 0 inf")),
-             "axis element for joint [j2]");
+             "<joint name=\"j2\" type=\"revolute\"><axis xyz=\"0 0 inf\">: expected three finite numbers");
   EXPECT_HAS(error_of(robot(std::string(R"(<mass value="1"/>)") + kInertia, "0 1")),
-             "axis element for joint [j2]");
+             "<axis xyz=\"0 1\">: expected three finite numbers");
   // A limit urdfdom reads as a number, nan, is not one of ours.
   std::string bad_limit = robot();
   bad_limit.replace(bad_limit.rfind("effort=\"10\""), 11, "effort=\"nan\"");
