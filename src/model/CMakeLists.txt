@@ -10,4 +10,8 @@ target_sources(hic_model PRIVATE
   surface_with_hole.cpp
   urdf_chain.cpp
   urdf_library.cpp
+  urdf_validation.cpp
 )
+# TinyXML (urdfdom's parser, libtinyxml-dev) reads the raw URDF values urdfdom drops.
+find_library(HIC_TINYXML_LIBRARY tinyxml REQUIRED)
+target_link_libraries(hic_model PRIVATE ${HIC_TINYXML_LIBRARY})

@@ -411,7 +411,15 @@ void SerialChainPlant::solve_initial(const scenario::Scenario& s, plants::PlantM
   const Eigen::VectorXd x0 = Eigen::Map<const Eigen::VectorXd>(s.initial_x.data(), task.size());
   const Eigen::VectorXd q0 = initial_joints(chain, task, x0, posture, s.file);
   out.initial_joints.assign(q0.data(), q0.data() + q0.size());
-  const Eigen::MatrixXd L = model::task_inertia(chain, task, q0);
+  Eigen::MatrixXd L;
+  try {
+    L = model::task_inertia(chain, task, q0);
+  } catch (const std::domain_error& e) {
+    // The input's fault, not ours: x(0) is reached only where J D^-1 J^T is singular.
+    throw InputError(std::string("the initial tool position has no operational-space inertia: ") +
+                         e.what() + " (a singular configuration of the chain)",
+                     {s.file, "/initial/x", std::nullopt});
+  }
   out.task_inertia.clear();
   for (int i = 0; i < task.size(); ++i) out.task_inertia.push_back(L(i, i));
 }

@@ -7,6 +7,7 @@
 #include "common/error.h"
 #include "analysis/run_pipeline.h"
 #include "expr/symbol_table.h"
+#include "io/run_size.h"
 #include "io/scenario_loader.h"
 #include "io/trace_writer.h"
 #include "sweep/duality_verdicts.h"
@@ -36,6 +37,21 @@ class TraceFileSink : public sim::TraceSink {
 };
 
 std::string axis_name(const char* what, std::size_t i) { return what + std::to_string(i + 1); }
+
+// A variant is a run: the size limits of `hic-sim run` (io/run_size.h) hold for it too, so a
+// typo'd duration in one variant is an "invalid" row, not terabytes of trace.
+void check_run_size(const scenario::Scenario& s, std::size_t columns, int every, bool trace) {
+  const io::RunSize size = io::estimate_run_size(s, columns, every, trace);
+  if (size.within_limits()) return;
+  throw InputError("a run of " + std::to_string(s.duration) + " s at " +
+                       std::to_string(s.controller.sample_rate) + " Hz is " +
+                       std::to_string(size.samples) + " controller samples" +
+                       (trace ? " with up to " + std::to_string(size.trace_bytes / 1e9) +
+                                    " GB of trace"
+                              : std::string()) +
+                       ", above the run size limits (docs/reliability.md)",
+                   Location{s.file, "/duration", std::nullopt});
+}
 
 // docs/metrics.md: a stage's columns hold its last visit; `visits` counts them. Later visits
 // overwrite earlier ones.
@@ -176,6 +192,7 @@ void VariantRunner::fill_run(const Variant& v, RowBuilder& row, const std::strin
       row.set("duality_reason", d.reason);
     }
   }
+  check_run_size(*scenario, pipeline.trace_columns().size(), spec_->trace.every, !trace_dir.empty());
   std::unique_ptr<io::TraceWriter> trace;
   std::unique_ptr<TraceFileSink> sink;
   if (!trace_dir.empty()) {
