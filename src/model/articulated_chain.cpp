@@ -91,6 +91,22 @@ Eigen::Matrix3d inertia_about_com(const KDL::RigidBodyInertia& I) {
   return out;
 }
 
+// A rotation whose third column is the unit vector a: any right-handed orthonormal frame with
+// z = a will do. Gram-Schmidt on the coordinate axis least aligned with a, so the result is
+// orthonormal to round-off for every a (Eigen's FromTwoVectors(z, a) turns about a fixed
+// axis by pi when a is within 1e-6 rad of -z, and then misses a by up to that angle).
+Eigen::Matrix3d frame_with_z(const Eigen::Vector3d& a) {
+  Eigen::Index k = 0;
+  a.cwiseAbs().minCoeff(&k);
+  const Eigen::Vector3d e = Eigen::Vector3d::Unit(k);
+  const Eigen::Vector3d x = (e - e.dot(a) * a).normalized();
+  Eigen::Matrix3d Q;
+  Q.col(0) = x;
+  Q.col(1) = a.cross(x);
+  Q.col(2) = a;
+  return Q;
+}
+
 // Rotation by angle q about the unit axis a (Rodrigues).
 Eigen::Matrix3d rotation(const Eigen::Vector3d& a, double q) {
   const double s = std::sin(q), c = std::cos(q);
@@ -133,8 +149,7 @@ ArticulatedChain::ArticulatedChain(const KDL::Chain& chain, const std::vector<do
       // KDL's joint origin is a translation and its axis is in the parent's frame (URDF's rpy
       // turned into the axis): with Q z = axis, pre Rot(axis, q) tip = (pre Q) Rz(q) (Q^T tip),
       // so the joint turns about z of a constant frame and kinematics mixes two columns.
-      const Eigen::Matrix3d Q =
-          Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), b.axis).toRotationMatrix();
+      const Eigen::Matrix3d Q = frame_with_z(b.axis);
       b.pre_R = b.pre_R * Q;
       b.tip_R = Q.transpose() * b.tip_R;
       b.tip_p = Q.transpose() * b.tip_p;
