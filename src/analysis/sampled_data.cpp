@@ -16,6 +16,8 @@
 #include "model/serial_chain.h"
 #include "design/environment_split.h"
 #include "design/zrem_realization.h"
+#include "plants/chain_description.h"
+#include "plants/chain_joint_stops.h"
 
 namespace hic::analysis {
 namespace {
@@ -424,18 +426,22 @@ StabilityEdges stability_edges(const SampledPort& port) {
 
 namespace {
 
-// Lambda_ii(q0) of a serial chain, q0 from inverse kinematics of the initial position.
+// Lambda_ii(q0) of a serial chain at its start configuration: initial.q, or inverse
+// kinematics of the initial position inside the joint ranges (as the plant starts).
 std::vector<double> serial_chain_task_inertia(const scenario::SerialChainPlant& spec,
-                                              const std::vector<double>& x0) {
-  const model::SerialChain chain(model::urdf_chain_from_file(spec.urdf, spec.base, spec.tip),
+                                              const scenario::Scenario& s) {
+  const model::SerialChain chain(sim::chain_description(spec),
                                  {spec.gravity[0], spec.gravity[1], spec.gravity[2]},
                                  {spec.tool_offset[0], spec.tool_offset[1], spec.tool_offset[2]});
   const model::TaskSpace task{spec.task_axes};
   const Eigen::VectorXd posture =
       Eigen::Map<const Eigen::VectorXd>(spec.posture.data(), chain.joints());
-  const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(x0.data(), task.size());
-  const Eigen::MatrixXd L =
-      model::task_inertia(chain, task, model::inverse_kinematics(chain, task, x, posture));
+  const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(s.initial_x.data(), task.size());
+  const Eigen::VectorXd q0 =
+      s.initial_q.empty()
+          ? model::inverse_kinematics(chain, task, x, posture, sim::stop_ranges(chain, spec.joint_stops))
+          : Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(s.initial_q.data(), chain.joints()));
+  const Eigen::MatrixXd L = model::task_inertia(chain, task, q0);
   std::vector<double> out;
   for (int i = 0; i < task.size(); ++i) out.push_back(L(i, i));
   return out;
@@ -449,7 +455,7 @@ std::vector<ScenarioPort> scenario_ports(const scenario::Scenario& s) {
     std::fill(masses.begin(), masses.end(), port->robot_mass);
   } else if (const auto* chain = std::get_if<scenario::SerialChainPlant>(&s.plant)) {
     // each task axis with the operational-space inertia Lambda_ii at the initial position
-    const auto lambda = serial_chain_task_inertia(*chain, s.initial_x);
+    const auto lambda = serial_chain_task_inertia(*chain, s);
     for (std::size_t i = 0; i < masses.size() && i < lambda.size(); ++i) masses[i] = lambda[i];
   } else {
     const auto& arm = std::get<scenario::ArmPlant>(s.plant);

@@ -149,8 +149,8 @@ int run_scenario(const RunOptions& o) {
   std::optional<sim::RunSummary> result;
   try {
     result = simulation.run(sink ? &*sink : nullptr, every);
-    if (writer && result->outcome.ok()) writer->finish();
-    if (writer && !result->outcome.ok()) writer->finish_incomplete();
+    if (writer && result->outcome.complete()) writer->finish();
+    if (writer && !result->outcome.complete()) writer->finish_incomplete();
   } catch (const IoError& e) {
     if (!writer) throw;
     fail_writing(*writer, e);
@@ -158,7 +158,7 @@ int run_scenario(const RunOptions& o) {
   const sim::RunSummary& summary = *result;
   if (writer) {
     context.trace_path = writer->final_path();
-    context.trace_complete = summary.outcome.ok();
+    context.trace_complete = summary.outcome.complete();
   }
   write_summary(o, summary, context);
   if (summary.outcome.status == sim::Outcome::Status::Interrupted) {
@@ -170,6 +170,12 @@ int run_scenario(const RunOptions& o) {
     }
     std::cerr << '\n';
     return exit_for_signal(signal_number);
+  }
+  if (summary.outcome.status == sim::Outcome::Status::GuardNeverFired) {
+    std::cerr << "hic-sim: end time reached while a guard waits (the simulation is complete, "
+                 "the task did not end): at t = "
+              << summary.outcome.time << " s " << summary.outcome.message << '\n';
+    return kExitEndedWaiting;
   }
   if (!summary.outcome.ok()) {
     std::cerr << "hic-sim: run failed: " << sim::to_string(summary.outcome.status)
@@ -225,8 +231,10 @@ void setup_run(CLI::App& app, int& exit_code) {
       "realisability, stability, sampled-data stability) and reports failures as warnings.\n"
       "Exit status: 0 completed, 1 the run failed (timeout, divergence, solver) or, with\n"
       "--strict, a design check failed, 2 invalid scenario or option, or a run above the\n"
-      "size limits (see --allow-long), 3 the trace could not be written, 130/143 stopped\n"
-      "by SIGINT/SIGTERM. A failed or interrupted run keeps its trace as FILE.incomplete.");
+      "size limits (see --allow-long), 3 the trace could not be written, 4 the end time\n"
+      "came while a guard still waited (the trace complete, the task not ended), 130/143\n"
+      "stopped by SIGINT/SIGTERM. A failed or interrupted run keeps its trace as\n"
+      "FILE.incomplete.");
   sub->callback(
       [options, &exit_code]() { exit_code = guarded([&] { return run_scenario(*options); }); });
 }

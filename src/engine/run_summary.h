@@ -8,6 +8,7 @@
 #include "engine/outcome.h"
 #include "engine/solver_stats.h"
 #include "engine/stage_metrics.h"
+#include "plants/joint_stops.h"
 
 namespace hic::sim {
 
@@ -18,7 +19,8 @@ struct StageEntry {
 
 struct ModeEvent {
   double time = 0.0;  // s
-  std::string mode;   // contact mode entered
+  std::string mode;   // contact mode entered ("" for a plant without contact)
+  std::vector<StopEvent> stops;  // joint stop sides that changed state at this event
 };
 
 struct AxisFinal {

@@ -235,7 +235,7 @@ struct Loop {
       const Integrator::Reached r = solver.advance(stop);
       if (r.at_root) {
         if (plant.on_roots(r.t, solver.state(), solver.root_directions())) {
-          summary.mode_events.push_back({r.t, plant.mode_name()});
+          summary.mode_events.push_back({r.t, plant.mode_name(), plant.stop_events()});
         }
         solver.restart(r.t, solver.state());
         continue;

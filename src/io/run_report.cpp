@@ -124,12 +124,18 @@ nlohmann::json run_report_json(const sim::RunSummary& s, const RunContext& c) {
   j["outcome"] = {{"status", sim::to_string(s.outcome.status)},
                   {"message", s.outcome.message},
                   {"time", s.outcome.time},
-                  {"stage", s.outcome.stage}};
+                  {"stage", s.outcome.stage},
+                  {"complete", s.outcome.complete()}};
   j["stages"] = nlohmann::json::array();
   for (const auto& e : s.stages) j["stages"].push_back({{"name", e.name}, {"entered", e.time}});
   j["mode_events"] = nlohmann::json::array();
-  for (const auto& e : s.mode_events)
-    j["mode_events"].push_back({{"time", e.time}, {"mode", e.mode}});
+  for (const auto& e : s.mode_events) {
+    nlohmann::json stops = nlohmann::json::array();
+    for (const auto& st : e.stops) {
+      stops.push_back({{"joint", st.joint}, {"side", st.side}, {"state", st.state}});
+    }
+    j["mode_events"].push_back({{"time", e.time}, {"mode", e.mode}, {"joint_stops", stops}});
+  }
   j["axes"] = nlohmann::json::array();
   for (std::size_t i = 0; i < s.axes.size(); ++i) {
     j["axes"].push_back(axis_json(s.axes[i], static_cast<int>(i) + 1));
@@ -176,8 +182,15 @@ void print_run_report(std::ostream& out, const sim::RunSummary& s, const RunCont
       << " s in stage '" << s.outcome.stage << "': " << s.outcome.message << '\n';
   for (const auto& e : s.stages)
     out << "stage     " << e.name << " entered at " << fixed(e.time) << " s\n";
-  for (const auto& e : s.mode_events)
-    out << "contact   " << e.mode << " at " << fixed(e.time) << " s\n";
+  for (const auto& e : s.mode_events) {
+    if (!e.mode.empty() || e.stops.empty()) {
+      out << "contact   " << e.mode << " at " << fixed(e.time) << " s\n";
+    }
+    for (const auto& st : e.stops) {
+      out << "stop      joint '" << st.joint << "' " << st.side << " stop " << st.state << " at "
+          << fixed(e.time) << " s\n";
+    }
+  }
   for (std::size_t i = 0; i < s.axes.size(); ++i) {
     const auto& a = s.axes[i];
     out << "axis " << i + 1 << "    " << a.mode << ": x = " << fixed(a.x)

@@ -117,8 +117,8 @@ ParameterMap read_parameters(const JsonObject& top, const ParameterMap& override
 void read_initial(const JsonObject& top, Scenario& scenario) {
   if (!top.has("initial")) return;
   const JsonReader& reader = top.reader();
-  const JsonObject initial(reader, top.require("initial"), top.pointer("initial"), {"x", "v"},
-                           "the initial state");
+  const JsonObject initial(reader, top.require("initial"), top.pointer("initial"),
+                           {"x", "v", "q"}, "the initial state");
   for (const char* key : {"x", "v"}) {
     if (!initial.has(key)) continue;
     auto values = reader.numbers(initial.require(key), initial.pointer(key));
@@ -129,6 +129,22 @@ void read_initial(const JsonObject& top, Scenario& scenario) {
                                             (axes == 1 ? " axis" : " axes"));
     }
     (key[0] == 'x' ? scenario.initial_x : scenario.initial_v) = std::move(values);
+  }
+  if (!initial.has("q")) return;
+  const auto* chain = std::get_if<SerialChainPlant>(&scenario.plant);
+  if (!chain) {
+    reader.fail(initial.pointer("q"), "a start configuration is for a serial_chain plant; give "
+                                      "the task-space position initial.x");
+  }
+  if (initial.has("x")) {
+    reader.fail(initial.pointer("q"), "give either initial.q (x is then its forward kinematics) "
+                                      "or initial.x (q by inverse kinematics), not both");
+  }
+  scenario.initial_q = reader.numbers(initial.require("q"), initial.pointer("q"));
+  if (scenario.initial_q.size() != static_cast<std::size_t>(chain->joints())) {
+    reader.fail(initial.pointer("q"), "has " + std::to_string(scenario.initial_q.size()) +
+                                          " entries, the chain has " +
+                                          std::to_string(chain->joints()) + " moving joints");
   }
 }
 

@@ -1,6 +1,9 @@
 // The plant of a scenario: one-DOF ports, the revolute-prismatic arm or a serial chain from URDF.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+
+#include <Eigen/Eigenvalues>
 
 #include "algebra/polynomial.h"
 #include "common/error.h"
@@ -182,6 +185,34 @@ TableSpec read_table(const JsonReader& reader, const nlohmann::json& value,
   return t;
 }
 
+// "payload": {"mass", "center", "inertia"}; the inertia a physical one (principal moments
+// >= 0, each at most the sum of the other two).
+PayloadSpec read_payload(const JsonReader& reader, const nlohmann::json& value,
+                         const std::string& pointer) {
+  const JsonObject object(reader, value, pointer, {"mass", "center", "inertia"}, "the payload");
+  PayloadSpec p;
+  p.mass = object.number("mass", NumberRule::NonNegative);
+  read_vector3(reader, object, "center", p.center);
+  if (!object.has("inertia")) return p;
+  const auto values = reader.numbers(object.require("inertia"), object.pointer("inertia"));
+  if (values.size() != 6) {
+    reader.fail(object.pointer("inertia"), "expected [ixx, iyy, izz, ixy, ixz, iyz], got " +
+                                               std::to_string(values.size()) + " entries");
+  }
+  std::copy(values.begin(), values.end(), p.inertia);
+  Eigen::Matrix3d I;
+  I << p.inertia[0], p.inertia[3], p.inertia[4], p.inertia[3], p.inertia[1], p.inertia[5],
+      p.inertia[4], p.inertia[5], p.inertia[2];
+  const Eigen::Vector3d e = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
+  const double tol = 1e-12 * std::max(1.0, e.cwiseAbs().maxCoeff());
+  if (e.minCoeff() < -tol || e(2) > e(0) + e(1) + tol) {
+    reader.fail(object.pointer("inertia"),
+                "not a rigid body's inertia: its principal moments must be >= 0 and each at most "
+                "the sum of the other two");
+  }
+  return p;
+}
+
 // The URDF is read here already: its joint count names the guards' q1..qn, and its errors are
 // the user's, reported at load time.
 SerialChainPlant read_serial_chain(const JsonObject& object, const Scenario& scenario) {
@@ -196,8 +227,11 @@ SerialChainPlant read_serial_chain(const JsonObject& object, const Scenario& sce
   plant.urdf = path.lexically_normal().string();
   plant.base = object.string("base");
   plant.tip = object.string("tip");
+  plant.lump_below_tip =
+      object.choice_or("below_tip", {"lump", "drop"}, SerialChainPlant{}.lump_below_tip ? 0 : 1) == 0;
   try {
-    const model::UrdfChain chain = model::urdf_chain_from_file(plant.urdf, plant.base, plant.tip);
+    const model::UrdfChain chain =
+        model::urdf_chain_from_file(plant.urdf, plant.base, plant.tip, plant.lump_below_tip);
     for (const auto& j : chain.joints) plant.joint_names.push_back(j.name);
   } catch (const InputError& e) {
     reader.fail(object.pointer("urdf"), "URDF " + plant.urdf + ": " + e.message());
@@ -207,6 +241,9 @@ SerialChainPlant read_serial_chain(const JsonObject& object, const Scenario& sce
   read_vector3(reader, object, "tool_offset", plant.tool_offset);
   plant.controller_mass_scale =
       object.number_or("controller_mass_scale", 1.0, NumberRule::Positive);
+  if (object.has("payload")) {
+    plant.payload = read_payload(reader, object.require("payload"), object.pointer("payload"));
+  }
   const auto n = static_cast<std::size_t>(plant.joints());
   plant.posture.assign(n, 0.0);
   if (object.has("posture")) {
@@ -303,7 +340,8 @@ void read_plant(const JsonReader& reader, const nlohmann::json& value, const std
     const JsonObject object(reader, value, pointer,
                             {"type", "urdf", "base", "tip", "task", "gravity", "tool_offset",
                              "controller_mass_scale", "posture", "singularity", "tool", "surface",
-                             "table", "contacts", "torque_limit", "joint_stops"},
+                             "table", "contacts", "torque_limit", "joint_stops",
+                             "below_tip", "payload"},
                             "a serial_chain plant");
     SerialChainPlant chain = read_serial_chain(object, scenario);
     axes = chain.task_axes.size();

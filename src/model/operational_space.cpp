@@ -1,7 +1,11 @@
 #include "model/operational_space.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
@@ -164,23 +168,93 @@ InnerLoopResult inner_loop_torque(const SerialChain& chain, const TaskSpace& tas
   return InnerLoop<X, X, X>::torque(chain, task, q, qd, a, F, posture, guard, tau);
 }
 
+JointRanges JointRanges::none(int n) {
+  const double inf = std::numeric_limits<double>::infinity();
+  return {Eigen::VectorXd::Constant(n, -inf), Eigen::VectorXd::Constant(n, inf)};
+}
+
+JointRanges JointRanges::of_urdf(const SerialChain& chain) {
+  JointRanges r = none(chain.joints());
+  for (int j = 0; j < chain.joints(); ++j) {
+    const ChainJoint& joint = chain.joint_info()[static_cast<std::size_t>(j)];
+    if (joint.limited && joint.lower < joint.upper) {
+      r.lower(j) = joint.lower;
+      r.upper(j) = joint.upper;
+    }
+  }
+  return r;
+}
+
+namespace {
+
+std::string format_number(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+// The joints of q sitting on a bound of `ranges`, for the refusal's message.
+std::string joints_at_bounds(const SerialChain& chain, const Eigen::VectorXd& q,
+                             const JointRanges& ranges) {
+  std::string out;
+  for (int j = 0; j < chain.joints(); ++j) {
+    const bool low = q(j) <= ranges.lower(j), high = q(j) >= ranges.upper(j);
+    if (!low && !high) continue;
+    out += (out.empty() ? "" : ", ") + std::string("joint '") +
+           chain.joint_info()[static_cast<std::size_t>(j)].name + "' at its " +
+           (low ? "lower" : "upper") + " limit " + format_number(q(j));
+  }
+  return out;
+}
+
+}  // namespace
+
 Eigen::VectorXd inverse_kinematics(const SerialChain& chain, const TaskSpace& task,
-                                   const Eigen::VectorXd& x, const Eigen::VectorXd& start) {
-  Eigen::VectorXd q = start;
+                                   const Eigen::VectorXd& x, const Eigen::VectorXd& start,
+                                   const JointRanges& ranges) {
+  const int n = chain.joints();
+  Eigen::VectorXd q = start.cwiseMax(ranges.lower).cwiseMin(ranges.upper);
   Eigen::MatrixXd J;
-  for (int it = 0; it < 200; ++it) {
+  std::vector<bool> held(static_cast<std::size_t>(n));
+  double error = 0.0;
+  for (int it = 0; it < 500; ++it) {
     const Eigen::VectorXd e = x - task_position(chain, task, q);
-    if (e.norm() < 1e-12) return q;
+    error = e.norm();
+    if (error < 1e-12) return q;
     task_jacobian(chain, task, q, J);
-    // damped least squares: dq = J^T (J J^T + l^2 I)^-1 e, l^2 small against J J^T
-    Eigen::MatrixXd JJt = J * J.transpose();
-    JJt.diagonal().array() += 1e-10;
-    Eigen::VectorXd dq = J.transpose() * JJt.ldlt().solve(e);
+    std::fill(held.begin(), held.end(), false);
+    Eigen::VectorXd dq;
+    for (int pass = 0; pass <= n; ++pass) {
+      // damped least squares: dq = J^T (J J^T + l^2 I)^-1 e, l^2 small against J J^T
+      Eigen::MatrixXd JJt = J * J.transpose();
+      JJt.diagonal().array() += 1e-10;
+      dq = J.transpose() * JJt.ldlt().solve(e);
+      bool more = false;
+      for (int j = 0; j < n; ++j) {
+        const bool out = (q(j) <= ranges.lower(j) && dq(j) < 0.0) ||
+                         (q(j) >= ranges.upper(j) && dq(j) > 0.0);
+        if (out && !held[static_cast<std::size_t>(j)]) {
+          held[static_cast<std::size_t>(j)] = true;
+          J.col(j).setZero();  // the joint stays on its bound; the others take the step
+          more = true;
+        }
+      }
+      if (!more) break;
+    }
     const double step = dq.norm();
     if (step > 0.5) dq *= 0.5 / step;  // keep far starts on the near branch
-    q += dq;
+    q = (q + dq).cwiseMax(ranges.lower).cwiseMin(ranges.upper);
   }
-  throw std::domain_error("inverse kinematics did not converge to 1e-12 m");
+  std::string message = "inverse kinematics did not converge to 1e-12 m (closest: " +
+                        format_number(error) + " m)";
+  const std::string bounds = joints_at_bounds(chain, q, ranges);
+  if (!bounds.empty()) message += " inside the joint limits, with " + bounds;
+  throw std::domain_error(message);
+}
+
+Eigen::VectorXd inverse_kinematics(const SerialChain& chain, const TaskSpace& task,
+                                   const Eigen::VectorXd& x, const Eigen::VectorXd& start) {
+  return inverse_kinematics(chain, task, x, start, JointRanges::of_urdf(chain));
 }
 
 Eigen::VectorXd joint_velocity(const SerialChain& chain, const TaskSpace& task,

@@ -71,8 +71,26 @@ InnerLoopResult inner_loop_torque(const SerialChain& chain, const TaskSpace& tas
                                   const PostureSpec& posture, const SingularityGuard& guard,
                                   Eigen::VectorXd& tau);
 
+// Per joint, the range [lower, upper] (rad|m) a configuration must stay in; -inf/+inf for a
+// joint without one.
+struct JointRanges {
+  Eigen::VectorXd lower, upper;
+  static JointRanges none(int n);  // every joint free
+  // The URDF's <limit lower upper> of revolute and prismatic joints; none for continuous
+  // joints and for lower == upper (a <limit> that gave no range).
+  static JointRanges of_urdf(const SerialChain& chain);
+  bool contains(int j, double q) const { return q >= lower(j) && q <= upper(j); }
+};
+
 // Joint positions that put the task coordinates at x, by damped Newton steps from `start`
-// (the branch nearest to it). Throws std::domain_error when it does not converge to 1e-12 m.
+// (the branch nearest to it) projected onto `ranges`: the start is clamped into the ranges, a
+// joint that reaches a bound and would be pushed beyond it is held there (its Jacobian column
+// taken out) while the others move on. Throws std::domain_error when it does not converge to
+// 1e-12 m, naming the joints held at a bound at the closest point reached.
+Eigen::VectorXd inverse_kinematics(const SerialChain& chain, const TaskSpace& task,
+                                   const Eigen::VectorXd& x, const Eigen::VectorXd& start,
+                                   const JointRanges& ranges);
+// The same with the URDF's ranges (JointRanges::of_urdf).
 Eigen::VectorXd inverse_kinematics(const SerialChain& chain, const TaskSpace& task,
                                    const Eigen::VectorXd& x, const Eigen::VectorXd& start);
 

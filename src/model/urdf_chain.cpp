@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include <console_bridge/console.h>
 #include <kdl/frames.hpp>
@@ -56,6 +58,38 @@ KDL::RigidBodyInertia to_kdl(const urdf::InertialSharedPtr& inertial) {
   return KDL::RigidBodyInertia(inertial->mass, origin.p, rotated.getRotationalInertia());
 }
 
+// What is wrong with the chain's joints, each problem with every joint that has it, so that
+// one refusal names them all (not the first met walking up from the tip).
+class JointProblems {
+ public:
+  void add(const std::string& tag, const std::string& problem) {
+    for (auto& [p, tags] : problems_) {
+      if (p == problem) {
+        tags.push_back(tag);
+        return;
+      }
+    }
+    problems_.push_back({problem, {tag}});
+  }
+  // Joints were met tip first: listed base to tip.
+  void refuse_if_any(const std::string& source) const {
+    if (problems_.empty()) return;
+    std::string message;
+    for (const auto& [problem, tags] : problems_) {
+      if (!message.empty()) message += "; ";
+      for (auto t = tags.rbegin(); t != tags.rend(); ++t) {
+        message += (t == tags.rbegin() ? "" : ", ") + *t;
+      }
+      if (tags.size() > 1) message += " (" + std::to_string(tags.size()) + " joints), each";
+      message += tags.size() > 1 && problem[0] != ':' ? " " + problem : problem;
+    }
+    refuse(source, message);
+  }
+
+ private:
+  std::vector<std::pair<std::string, std::vector<std::string>>> problems_;
+};
+
 std::string joint_tag(const urdf::Joint& joint, const char* type) {
   return "<joint name=\"" + joint.name + "\" type=\"" + type + "\">";
 }
@@ -68,22 +102,22 @@ void check_link(const std::string& source, const urdf::Link& link) {
   }
 }
 
-ChainJoint joint_data(const std::string& source, const urdf::Joint& joint, ChainJoint::Type type,
-                      const char* tag_type) {
+ChainJoint joint_data(const urdf::Joint& joint, ChainJoint::Type type, const char* tag_type,
+                      JointProblems& problems) {
   ChainJoint out;
   out.name = joint.name;
   out.type = type;
   const std::string tag = joint_tag(joint, tag_type);
   if (joint.mimic) {
-    refuse(source, tag + "<mimic>: coupled joints are not supported (each joint is actuated)");
+    problems.add(tag, "<mimic>: coupled joints are not supported (each joint is actuated)");
   }
   if (joint.dynamics) {
     if (joint.dynamics->friction != 0.0) {
-      refuse(source, tag + "<dynamics friction>: Coulomb joint friction is not modelled; set it to 0 "
-                           "(viscous <dynamics damping> is)");
+      problems.add(tag, "<dynamics friction>: Coulomb joint friction is not modelled; set it to 0 "
+                        "(viscous <dynamics damping> is)");
     }
     if (!(std::isfinite(joint.dynamics->damping) && joint.dynamics->damping >= 0.0)) {
-      refuse(source, tag + "<dynamics damping>: must be finite and >= 0");
+      problems.add(tag, "<dynamics damping>: must be finite and >= 0");
     }
     out.damping = joint.dynamics->damping;
   }
@@ -94,16 +128,16 @@ ChainJoint joint_data(const std::string& source, const urdf::Joint& joint, Chain
       out.limited = true;
       out.lower = joint.limits->lower;
       out.upper = joint.limits->upper;
-      if (!(out.lower <= out.upper)) refuse(source, tag + "<limit>: lower must be <= upper");
+      if (!(out.lower <= out.upper)) problems.add(tag, "<limit>: lower must be <= upper");
     }
-    if (!(out.effort >= 0.0)) refuse(source, tag + "<limit effort>: must be >= 0");
+    if (!(out.effort >= 0.0)) problems.add(tag, "<limit effort>: must be >= 0");
   }
   return out;
 }
 
 // The KDL segment that the joint above `link` and the link itself make.
 KDL::Segment segment_of(const std::string& source, const urdf::Link& link,
-                        std::vector<ChainJoint>& joints) {
+                        std::vector<ChainJoint>& joints, JointProblems& problems) {
   const urdf::Joint& joint = *link.parent_joint;
   const KDL::Frame parent_to_joint = to_kdl(joint.parent_to_joint_origin_transform);
   const KDL::Vector axis = parent_to_joint.M *
@@ -114,13 +148,13 @@ KDL::Segment segment_of(const std::string& source, const urdf::Link& link,
     case urdf::Joint::REVOLUTE:
     case urdf::Joint::CONTINUOUS: {
       const char* t = joint.type == urdf::Joint::REVOLUTE ? "revolute" : "continuous";
-      joints.push_back(joint_data(source, joint, ChainJoint::Type::Revolute, t));
+      joints.push_back(joint_data(joint, ChainJoint::Type::Revolute, t, problems));
       return KDL::Segment(link.name,
                           KDL::Joint(joint.name, parent_to_joint.p, axis, KDL::Joint::RotAxis),
                           parent_to_joint, inertia);
     }
     case urdf::Joint::PRISMATIC:
-      joints.push_back(joint_data(source, joint, ChainJoint::Type::Prismatic, "prismatic"));
+      joints.push_back(joint_data(joint, ChainJoint::Type::Prismatic, "prismatic", problems));
       return KDL::Segment(link.name,
                           KDL::Joint(joint.name, parent_to_joint.p, axis, KDL::Joint::TransAxis),
                           parent_to_joint, inertia);
@@ -128,16 +162,35 @@ KDL::Segment segment_of(const std::string& source, const urdf::Link& link,
       return KDL::Segment(link.name, KDL::Joint(joint.name, KDL::Joint::None), parent_to_joint,
                           inertia);
     case urdf::Joint::FLOATING:
-      refuse(source, joint_tag(joint, "floating") +
-                         ": floating joints are not supported (revolute, continuous, prismatic, "
-                         "fixed are)");
+      problems.add(joint_tag(joint, "floating"),
+                   ": floating joints are not supported (revolute, continuous, prismatic, fixed "
+                   "are)");
+      break;
     case urdf::Joint::PLANAR:
-      refuse(source, joint_tag(joint, "planar") +
-                         ": planar joints are not supported (revolute, continuous, prismatic, "
-                         "fixed are)");
+      problems.add(joint_tag(joint, "planar"),
+                   ": planar joints are not supported (revolute, continuous, prismatic, fixed "
+                   "are)");
+      break;
     default:
-      refuse(source, "<joint name=\"" + joint.name + "\">: unknown joint type");
+      problems.add("<joint name=\"" + joint.name + "\">", ": unknown joint type");
   }
+  // a placeholder in place of the refused joint, so that the walk goes on to list the others
+  return KDL::Segment(link.name, KDL::Joint(joint.name, KDL::Joint::None), parent_to_joint, inertia);
+}
+
+// The links below `link` (every joint taken at q = 0) as one rigid body in its frame,
+// about its origin; their names appended to `names`.
+KDL::RigidBodyInertia inertia_below(const std::string& source, const urdf::Link& link,
+                                    std::vector<std::string>& names) {
+  KDL::RigidBodyInertia sum = KDL::RigidBodyInertia::Zero();
+  for (const auto& child : link.child_links) {
+    if (!child || !child->parent_joint) continue;
+    check_link(source, *child);
+    names.push_back(child->name);
+    const KDL::Frame to_child = to_kdl(child->parent_joint->parent_to_joint_origin_transform);
+    sum = sum + to_child * (to_kdl(child->inertial) + inertia_below(source, *child, names));
+  }
+  return sum;
 }
 
 urdf::LinkConstSharedPtr named_link(const urdf::ModelInterface& robot, const std::string& name,
@@ -156,7 +209,8 @@ urdf::LinkConstSharedPtr named_link(const urdf::ModelInterface& robot, const std
 }  // namespace
 
 UrdfChain urdf_chain_from_text(const std::string& urdf_text, const std::string& base,
-                               const std::string& tip, const std::string& source) {
+                               const std::string& tip, const std::string& source,
+                               bool lump_below_tip) {
   urdf::ModelInterfaceSharedPtr robot;
   {
     CapturedLog log;
@@ -175,14 +229,21 @@ UrdfChain urdf_chain_from_text(const std::string& urdf_text, const std::string& 
   out.tip = tip;
   std::vector<KDL::Segment> segments;  // tip first
   std::vector<ChainJoint> joints;      // tip first
+  JointProblems problems;
+  KDL::RigidBodyInertia below = KDL::RigidBodyInertia::Zero();
+  if (lump_below_tip) below = inertia_below(source, *link, out.lumped_links);
   while (link->name != base) {
     if (!link->parent_joint) {
       refuse(source, "tip link '" + tip + "' is not below base link '" + base +
                          "' (walking up from the tip reached the root '" + link->name + "')");
     }
-    segments.push_back(segment_of(source, *link, joints));
+    segments.push_back(segment_of(source, *link, joints, problems));
+    if (segments.size() == 1 && !out.lumped_links.empty()) {
+      add_tip_inertia(segments.back(), below);  // the links below ride on the tip
+    }
     link = robot->getLink(link->parent_joint->parent_link_name);
   }
+  problems.refuse_if_any(source);
   if (segments.empty()) refuse(source, "base and tip are the same link '" + base + "'");
   std::reverse(joints.begin(), joints.end());
   for (auto s = segments.rbegin(); s != segments.rend(); ++s) out.chain.addSegment(*s);
@@ -194,8 +255,26 @@ UrdfChain urdf_chain_from_text(const std::string& urdf_text, const std::string& 
 }
 
 UrdfChain urdf_chain_from_file(const std::string& path, const std::string& base,
-                               const std::string& tip) {
-  return urdf_chain_from_text(read_bounded(path, "cannot read the URDF file"), base, tip, path);
+                               const std::string& tip, bool lump_below_tip) {
+  return urdf_chain_from_text(read_bounded(path, "cannot read the URDF file"), base, tip, path,
+                              lump_below_tip);
+}
+
+void add_tip_inertia(KDL::Segment& tip, const KDL::RigidBodyInertia& inertia) {
+  // Segment(..., f_tip, ...) keeps joint.pose(0)^-1 f_tip; getFrameToTip() gives f_tip back.
+  tip = KDL::Segment(tip.getName(), tip.getJoint(), tip.getFrameToTip(),
+                     tip.getInertia() + inertia);
+}
+
+void add_tip_inertia(UrdfChain& chain, const KDL::RigidBodyInertia& inertia) {
+  KDL::Chain out;
+  const unsigned n = chain.chain.getNrOfSegments();
+  for (unsigned i = 0; i < n; ++i) {
+    KDL::Segment s = chain.chain.getSegment(i);
+    if (i + 1 == n) add_tip_inertia(s, inertia);
+    out.addSegment(s);
+  }
+  chain.chain = out;
 }
 
 }  // namespace hic::model

@@ -10,11 +10,13 @@
 // <inertial> (<origin>, <mass>, <inertia>). Refused, with the element named: floating and
 // planar joints, <mimic>, <dynamics friction> > 0 (Coulomb friction is not modelled), a tip
 // that is not below the base. Visual and collision geometry are ignored (not refused): the
-// contact geometry is the scenario's.
+// contact geometry is the scenario's. Links below the tip are lumped into it (see below).
 #include <string>
 #include <vector>
 
 #include <kdl/chain.hpp>
+#include <kdl/rigidbodyinertia.hpp>
+#include <kdl/segment.hpp>
 
 namespace hic::model {
 
@@ -37,15 +39,26 @@ struct UrdfChain {
   std::string tip;
   KDL::Chain chain;   // fixed joints kept as KDL::Joint::None segments
   std::vector<ChainJoint> joints;  // the moving joints only, in KDL's joint order
+  // The links below the tip (its descendants), lumped into the tip link's inertia with every
+  // joint among them at q = 0; empty when none or when not lumped.
+  std::vector<std::string> lumped_links;
 };
 
 // Parses `urdf_text` and extracts the chain base -> tip. `source` names the text in errors
-// (a file path). Throws hic::InputError naming the URDF element or link at fault.
+// (a file path). Throws hic::InputError naming the URDF element or link at fault (every joint
+// with the same fault in one message). lump_below_tip: the links below the tip (a hand, a
+// sensor flange) ride on it as one rigid body, their joints at q = 0; false: dropped.
 UrdfChain urdf_chain_from_text(const std::string& urdf_text, const std::string& base,
-                               const std::string& tip, const std::string& source);
+                               const std::string& tip, const std::string& source,
+                               bool lump_below_tip = true);
 
 // The same from a file; throws hic::InputError when it cannot be read.
 UrdfChain urdf_chain_from_file(const std::string& path, const std::string& base,
-                               const std::string& tip);
+                               const std::string& tip, bool lump_below_tip = true);
+
+// Adds a rigid body (in the tip link's frame, KDL's form: about the frame's origin) to the
+// chain's last segment, the tip link: a payload, or the links below the tip.
+void add_tip_inertia(UrdfChain& chain, const KDL::RigidBodyInertia& inertia);
+void add_tip_inertia(KDL::Segment& tip, const KDL::RigidBodyInertia& inertia);
 
 }  // namespace hic::model

@@ -3,6 +3,7 @@
 target_link_libraries(hic_plants PUBLIC hic_design hic_model hic_expr hic_scenario)
 target_sources(hic_plants PRIVATE
   arm_plant.cpp
+  chain_description.cpp
   chain_joint_stops.cpp
   joint_stops.cpp
   plant_factory.cpp

@@ -224,6 +224,10 @@ std::string ArmPlant::mode_name() const {
          std::string(model::to_string(mode_.friction));
 }
 
+std::vector<StopEvent> ArmPlant::stop_events() const {
+  return stops_ ? stops_->last_events({"q1", "q2"}) : std::vector<StopEvent>{};
+}
+
 std::vector<std::pair<std::string, double>> ArmPlant::final_values(const double* y) const {
   std::vector<std::pair<std::string, double>> values{{"tool_x1", y[4]}, {"tool_x2", y[5]}};
   if (surface_) values.emplace_back("peg_depth", y[4] - surface_->surface_x1);

@@ -39,6 +39,7 @@ class ArmPlant final : public ControlledPlant, public JointActuated {
   void extra_values(double t, const double* y, double* out) const override;
   void extra_symbols(const double* y, double* q) const override;
   std::string mode_name() const override;
+  std::vector<StopEvent> stop_events() const override;
   std::vector<std::pair<std::string, double>> final_values(const double* y) const override;
   std::vector<std::string> warnings() const override;
 

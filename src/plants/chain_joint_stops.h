@@ -9,11 +9,17 @@
 
 #include <Eigen/Core>
 
+#include "model/operational_space.h"
 #include "model/serial_chain.h"
 #include "plants/joint_stops.h"
 #include "scenario/scenario.h"
 
 namespace hic::sim {
+
+// The range of each joint: joint_stops.limits when given, else the URDF's (the stops' and
+// the initial state's, so that inverse kinematics stays where the stops let the joints be).
+model::JointRanges stop_ranges(const model::SerialChain& chain,
+                               const scenario::JointStopsSpec& spec);
 
 std::vector<JointStop> chain_joint_stops(const model::SerialChain& chain,
                                          const scenario::JointStopsSpec& spec,

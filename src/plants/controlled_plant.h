@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "plants/joint_actuated.h"
+#include "plants/joint_stops.h"
 #include "plants/linear_dynamics.h"
 #include "plants/plant.h"
 
@@ -42,6 +43,8 @@ class ControlledPlant : public Plant {
   virtual std::vector<double> breakpoints() const { return {}; }
   // A short description of the current contact mode ("" for plants without one).
   virtual std::string mode_name() const { return {}; }
+  // The joint stops that changed state at the last on_roots (none for plants without stops).
+  virtual std::vector<StopEvent> stop_events() const { return {}; }
   // Plant quantities for the summary at the end of the run (e.g. final peg depth, m).
   virtual std::vector<std::pair<std::string, double>> final_values(const double* /*y*/) const {
     return {};

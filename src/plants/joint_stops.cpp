@@ -51,6 +51,7 @@ void JointStops::roots(const double* q, const double* qd, double* g) const {
 
 bool JointStops::on_roots(const double* q, const double* qd, const int* directions) {
   bool changed = false;
+  changed_.clear();
   for (int side = 0; side < root_count(); ++side) {
     if (directions[side] >= 0) continue;  // only falling crossings end a state
     State& state = state_[static_cast<std::size_t>(side)];
@@ -65,9 +66,22 @@ bool JointStops::on_roots(const double* q, const double* qd, const int* directio
         state = depth(side, q) <= -push(side, q, qd) ? Free : Engaged;
         break;
     }
+    changed_.push_back(side);
     changed = true;
   }
   return changed;
+}
+
+std::vector<StopEvent> JointStops::last_events(const std::vector<std::string>& joint_names) const {
+  static const char* const names[] = {"free", "engaged", "released"};  // State's order
+  std::vector<StopEvent> out;
+  for (const int side : changed_) {
+    const auto joint = static_cast<std::size_t>(stops_[static_cast<std::size_t>(side / 2)].joint);
+    out.push_back({joint < joint_names.size() ? joint_names[joint] : "q" + std::to_string(joint + 1),
+                   side % 2 == 0 ? "lower" : "upper",
+                   names[static_cast<int>(state_[static_cast<std::size_t>(side)])]});
+  }
+  return out;
 }
 
 void JointStops::add_torque(const double* q, const double* qd, double* tau) const {

@@ -11,9 +11,18 @@
 //   engaged (pushing):         g = p       falls through 0: the joint leaves the stop, release;
 //   released beyond the limit: g = min(d, -p)   (a bounce lets go before the joint is back
 //                              inside): d reaching 0 frees it, p rising to 0 engages it again.
+#include <string>
 #include <vector>
 
 namespace hic::sim {
+
+// A stop side that changed state at an event, for the run summary: the joint's name, "lower"
+// or "upper", and the state entered ("engaged", "released", "free").
+struct StopEvent {
+  std::string joint;
+  std::string side;
+  std::string state;
+};
 
 // The default stop stiffness, the one place for it (the arm and the serial chain use it;
 // a serial_chain scenario may override it per joint).
@@ -42,6 +51,8 @@ class JointStops {
   void roots(const double* q, const double* qd, double* g) const;
   // At a located root: true when a stop side changed state (the integrator restarts).
   bool on_roots(const double* q, const double* qd, const int* directions);
+  // The sides that changed state at the last on_roots, named by `joint_names` (q index).
+  std::vector<StopEvent> last_events(const std::vector<std::string>& joint_names) const;
   // tau[j] += the stop torque on joint j (N m or N), for every limited joint j.
   void add_torque(const double* q, const double* qd, double* tau) const;
   // Bit 2j: joint j+1 (q index j) pushed by its low stop; bit 2j+1: by its high stop.
@@ -56,6 +67,7 @@ class JointStops {
 
   std::vector<JointStop> stops_;
   std::vector<State> state_;  // per side: 2 s low, 2 s + 1 high
+  std::vector<int> changed_;  // the sides the last on_roots changed
 };
 
 }  // namespace hic::sim

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include <kdl/rigidbodyinertia.hpp>
 #include <kdl/segment.hpp>
 
 #include "common/error.h"
+#include "plants/chain_description.h"
 #include "plants/chain_joint_stops.h"
 
 namespace hic::sim {
@@ -18,6 +20,12 @@ struct SerialChainPlant::Work {
 };
 
 namespace {
+
+std::string format_value(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
 
 model::SurfaceParameters to_model(const scenario::SurfaceSpec& s) {
   return {s.surface_x1, s.hole_x2_low, s.hole_x2_high, s.depth,           s.stiffness,
@@ -63,8 +71,7 @@ model::ContactSolid to_model(const scenario::ContactSolidSpec& c) {
 SerialChainPlant::SerialChainPlant(const scenario::Scenario& s) : work_(std::make_unique<Work>()) {
   const auto& spec = std::get<scenario::SerialChainPlant>(s.plant);
   file_ = s.file;
-  const model::UrdfChain description =
-      model::urdf_chain_from_file(spec.urdf, spec.base, spec.tip);
+  const model::UrdfChain description = chain_description(spec);
   joints_ = description.joints;
   chain_ = std::make_unique<model::SerialChain>(description, vec3(spec.gravity),
                                                 vec3(spec.tool_offset));
@@ -92,10 +99,18 @@ SerialChainPlant::SerialChainPlant(const scenario::Scenario& s) : work_(std::mak
   torque_limit_.assign(static_cast<std::size_t>(n_), 0.0);
   for (int j = 0; j < n_; ++j) torque_limit_[static_cast<std::size_t>(j)] = joints_[static_cast<std::size_t>(j)].effort;
   if (spec.torque_limit) torque_limit_ = *spec.torque_limit;
+  ranges_ = stop_ranges(*chain_, spec.joint_stops);
   x0_ = Eigen::Map<const Eigen::VectorXd>(s.initial_x.data(), m_);
+  if (!s.initial_q.empty()) {
+    q0_ = Eigen::Map<const Eigen::VectorXd>(s.initial_q.data(), n_);
+    check_in_ranges(*q0_);
+    x0_ = model::task_position(*chain_, task_, *q0_);
+  }
   v0_ = Eigen::VectorXd::Zero(m_);
   for (int i = 0; i < m_ && i < static_cast<int>(s.initial_v.size()); ++i) v0_(i) = s.initial_v[static_cast<std::size_t>(i)];
   u_ = Eigen::VectorXd::Zero(n_);
+  fast_samples_.assign(static_cast<std::size_t>(n_), 0);
+  fastest_.assign(static_cast<std::size_t>(n_), 0.0);
   work_->q.resize(n_);
   work_->qd.resize(n_);
   work_->qdd.resize(n_);
@@ -124,14 +139,39 @@ SerialChainPlant::SerialChainPlant(const scenario::Scenario& s) : work_(std::mak
 
 SerialChainPlant::~SerialChainPlant() = default;
 
+// initial.q outside the joints' ranges: refused, naming every joint out of range.
+void SerialChainPlant::check_in_ranges(const Eigen::VectorXd& q) const {
+  std::ostringstream out;
+  int count = 0;
+  for (int j = 0; j < n_; ++j) {
+    if (ranges_.contains(j, q(j))) continue;
+    const bool prismatic = joints_[static_cast<std::size_t>(j)].type == model::ChainJoint::Type::Prismatic;
+    out << (count++ ? "; " : "") << "joint '" << joints_[static_cast<std::size_t>(j)].name
+        << "' (q" << j + 1 << ") = " << q(j) << (prismatic ? " m" : " rad") << " is outside ["
+        << ranges_.lower(j) << ", " << ranges_.upper(j) << "]";
+  }
+  if (count == 0) return;
+  throw InputError("the start configuration is outside the joint limits (the URDF's <limit>, "
+                   "or joint_stops.limits): " + out.str(),
+                   {file_, "/initial/q", std::nullopt});
+}
+
 void SerialChainPlant::initial_state(double* y) const {
   Eigen::VectorXd q;
-  try {
-    q = model::inverse_kinematics(*chain_, task_, x0_, posture_.q0);
-  } catch (const std::domain_error&) {
-    throw InputError("the initial tool position is out of the chain's reach from the posture "
-                     "q (inverse kinematics did not converge)",
-                     {file_, "/initial/x", std::nullopt});
+  if (q0_) {
+    q = *q0_;
+  } else {
+    try {
+      q = model::inverse_kinematics(*chain_, task_, x0_, posture_.q0, ranges_);
+    } catch (const std::domain_error& e) {
+      std::ostringstream x;
+      for (int i = 0; i < m_; ++i) x << (i ? " " : "") << x0_(i);
+      throw InputError("the initial tool position x = (" + x.str() +
+                           ") m" + (x0_.isZero() ? " (the default: the base origin)" : "") + " is out of the chain's reach "
+                           "from the posture q inside the joint limits: " + e.what() +
+                           "; give a reachable initial.x, or the start configuration initial.q",
+                       {file_, "/initial/x", std::nullopt});
+    }
   }
   const Eigen::VectorXd qd = model::joint_velocity(*chain_, task_, q, v0_);
   // The tool hangs at rest on its spring: K_t (x - p) = -m_t S gravity.
@@ -178,7 +218,8 @@ model::PointLoad SerialChainPlant::point_load(const double* y) const {
   return load;
 }
 
-// Normal push of the table on the tool: k depth - c (rate of depth), depth = (point - p) . n.
+// Normal push of the table on the tool: k depth + c d(depth)/dt, depth = (point - p) . n, so
+// d(depth)/dt = -pd . n (docs/serial-chain.md, "Contact").
 double SerialChainPlant::table_force(const double* y) const {
   const Eigen::Map<const Eigen::Vector3d> p(y + 2 * n_), pd(y + 2 * n_ + 3);
   const Eigen::Vector3d nrm = vec3(table_->normal);
@@ -302,6 +343,14 @@ void SerialChainPlant::actuate(double, const double* y, const double* a, const S
   }
   smallest_manipulability_ = std::min(smallest_manipulability_, r.manipulability);
   if (stops_ && stops_->any_engaged()) ++stop_samples_;
+  for (int j = 0; j < n_; ++j) {
+    const auto jj = static_cast<std::size_t>(j);
+    const double limit = joints_[jj].velocity, speed = std::abs(qd(j));
+    if (limit > 0.0 && speed > limit) {
+      ++fast_samples_[jj];
+      fastest_[jj] = std::max(fastest_[jj], speed);
+    }
+  }
   hold(u);
 }
 
@@ -358,6 +407,13 @@ std::string SerialChainPlant::mode_name() const {
   return {};
 }
 
+std::vector<StopEvent> SerialChainPlant::stop_events() const {
+  if (!stops_) return {};
+  std::vector<std::string> names;
+  for (const auto& j : joints_) names.push_back(j.name);
+  return stops_->last_events(names);
+}
+
 std::vector<std::pair<std::string, double>> SerialChainPlant::final_values(const double* y) const {
   std::vector<std::pair<std::string, double>> values;
   for (int i = 0; i < m_; ++i) values.emplace_back("tool_x" + std::to_string(i + 1), y[2 * n_ + i]);
@@ -379,6 +435,14 @@ std::vector<std::string> SerialChainPlant::warnings() const {
   }
   if (stop_samples_ > 0) {
     out.push_back("a joint on its limit stop in " + std::to_string(stop_samples_) + " samples");
+  }
+  for (std::size_t j = 0; j < joints_.size(); ++j) {
+    if (fast_samples_[j] == 0) continue;
+    const char* unit = joints_[j].type == model::ChainJoint::Type::Prismatic ? " m/s" : " rad/s";
+    out.push_back("joint '" + joints_[j].name + "' faster than its URDF velocity limit " +
+                  format_value(joints_[j].velocity) + unit + " in " +
+                  std::to_string(fast_samples_[j]) + " samples, fastest " +
+                  format_value(fastest_[j]) + unit);
   }
   return out;
 }

@@ -47,6 +47,7 @@ class SerialChainPlant final : public ControlledPlant {
   void extra_values(double t, const double* y, double* out) const override;
   void extra_symbols(const double* y, double* q) const override;
   std::string mode_name() const override;
+  std::vector<StopEvent> stop_events() const override;
   std::vector<std::pair<std::string, double>> final_values(const double* y) const override;
   std::vector<std::string> warnings() const override;
 
@@ -54,6 +55,7 @@ class SerialChainPlant final : public ControlledPlant {
   struct Work;  // per-call scratch, sized once
   using TaskVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1>;  // m <= 3, no heap
   void hold(const Eigen::VectorXd& u);
+  void check_in_ranges(const Eigen::VectorXd& q) const;  // throws InputError at /initial/q
   void task_state(const double* y, Eigen::VectorXd& x, Eigen::VectorXd& v) const;
   TaskVector spring_force(const double* y) const;  // F, N
   model::TipLoad tip_load(const double* y) const;       // surface tasks only
@@ -80,6 +82,8 @@ class SerialChainPlant final : public ControlledPlant {
   std::vector<double> torque_limit_;  // per joint, 0: none
   std::vector<model::ChainJoint> joints_;
   Eigen::VectorXd x0_, v0_;
+  std::optional<Eigen::VectorXd> q0_;  // initial.q when given (x0_ is then its kinematics)
+  model::JointRanges ranges_;          // where the stops let the joints be (IK stays inside)
   Eigen::VectorXd u_;  // held joint actuation
   std::unique_ptr<Work> work_;
   long saturated_samples_ = 0;
@@ -87,6 +91,9 @@ class SerialChainPlant final : public ControlledPlant {
   long damped_samples_ = 0;
   double largest_damping_ = 0.0;
   double smallest_manipulability_ = 1e300;
+  // Per joint: samples with |qd| above the URDF's <limit velocity> (0: none given), the largest
+  std::vector<long> fast_samples_;
+  std::vector<double> fastest_;
   std::optional<JointStops> stops_;  // URDF limits as stops (plants/chain_joint_stops.h)
   long stop_samples_ = 0;            // samples with a joint on a stop
   int surface_roots() const { return surface_ ? model::root_count(mode_) : 0; }

@@ -232,6 +232,15 @@ struct JointStopsSpec {
   std::string pointer;
 };
 
+// A rigid payload fixed to the tip link (docs/serial-chain.md, "Links below the tip and
+// payload"), part of the arm: the plant's chain and the controller's model both carry it.
+struct PayloadSpec {
+  double mass = 0.0;                    // kg, >= 0
+  double center[3] = {0.0, 0.0, 0.0};   // m, centre of mass in the tip link's frame
+  // kg m^2 about the centre, in the tip link's frame: ixx, iyy, izz, ixy, ixz, iyz
+  double inertia[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+};
+
 struct SerialChainPlant {
   std::string urdf;                      // the file, resolved against the scenario's folder
   std::string base;                      // link names
@@ -241,6 +250,8 @@ struct SerialChainPlant {
   double gravity[3] = {0.0, 0.0, -9.81};  // m/s^2 in the base frame
   double tool_offset[3] = {0.0, 0.0, 0.0};  // m, tool point in the tip link's frame
   double controller_mass_scale = 1.0;   // the inner loop's model: link inertias times this
+  bool lump_below_tip = true;  // "below_tip": "lump" (the links below ride on the tip) or "drop"
+  PayloadSpec payload;                  // none: mass 0
   std::vector<double> posture;          // rad|m: IK start and null-space posture q0 (default 0)
   double posture_stiffness = 0.0;       // N m/rad (form torque) or 1/s^2 (acceleration)
   double posture_damping = 0.0;         // N m s/rad (torque) or 1/s (acceleration)
@@ -361,6 +372,10 @@ struct Scenario {
   OutputSpec output;
   std::vector<double> initial_x;  // m, task-space position per axis
   std::vector<double> initial_v;  // m/s
+  // rad|m per joint, serial chains only ("initial": {"q"}): the start configuration, and
+  // initial_x is then the plant's forward kinematics of it, not the zeros held here; empty:
+  // q from initial_x by inverse kinematics inside the joint ranges.
+  std::vector<double> initial_q;
   std::vector<Stage> stages;
 
   int axes() const { return static_cast<int>(initial_x.size()); }

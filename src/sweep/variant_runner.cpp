@@ -187,7 +187,7 @@ void VariantRunner::fill_run(const Variant& v, RowBuilder& row, const std::strin
   StageMetricsSink sink(*scenario, simulation.trace_columns(), spec_->settling, file_sink.get(),
                         spec_->trace.every);
   const sim::RunSummary summary = simulation.run(watch ? &sink : nullptr, 1);
-  if (trace) summary.outcome.ok() ? trace->finish() : trace->finish_incomplete();
+  if (trace) summary.outcome.complete() ? trace->finish() : trace->finish_incomplete();
 
   status = status_word(sim::to_string(summary.outcome.status));
   row.set("message", summary.outcome.message);

@@ -2,5 +2,6 @@ hic_add_gtest(NAME test_model_arm SOURCES revolute_prismatic_arm_test.cpp LIBS h
 hic_add_gtest(NAME test_model_surface SOURCES surface_with_hole_test.cpp LIBS hic_model)
 hic_add_gtest(NAME test_model_serial_chain SOURCES serial_chain_test.cpp urdf_chain_test.cpp
               articulated_chain_test.cpp random_chain_test.cpp
+              chain_loading_test.cpp
               LIBS hic_model)
 hic_add_gtest(NAME test_model_point_contact SOURCES point_contact_test.cpp LIBS hic_model)

@@ -11,6 +11,7 @@ hic_add_gtest(NAME test_sim
     test_joint_stops.cpp
     test_joint_stop_closed_form.cpp
     test_chain_joint_stops.cpp
+    test_chain_start.cpp
     test_notch.cpp
     test_peg_in_hole.cpp
     test_port_closed_forms.cpp

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "arm_test_scenarios.h"
 #include "plants/joint_stops.h"
@@ -62,6 +63,22 @@ TEST(ChainJointStops, ThePrismaticStopOfTheUrdfArmMatchesTheHandDerivedArms) {
   EXPECT_EQ(static_cast<int>(lc[row_at(1.0, 1000.0)]), 8);          // bit 3: joint 2, high stop
   EXPECT_EQ(static_cast<int>(lc[row_at(2.9, 1000.0)]), 0);          // released
   EXPECT_GE(c.summary.solver.root_returns, 2);
+  // the events name the joint and the side (issue 21: they had "mode": "" only)
+  const auto names = [](const SimRun& r) {
+    std::vector<std::string> out;
+    for (const auto& e : r.summary.mode_events) {
+      for (const auto& s : e.stops) out.push_back(s.joint + " " + s.side + " " + s.state);
+    }
+    return out;
+  };
+  const auto ec = names(c), ea = names(a);
+  ASSERT_FALSE(ec.empty());
+  EXPECT_EQ(ec.front(), "q2 upper engaged");  // the URDF's joint name
+  EXPECT_TRUE(std::any_of(ec.begin(), ec.end(), [](const std::string& e) {
+    return e == "q2 upper free" || e == "q2 upper released";
+  }));
+  ASSERT_FALSE(ea.empty());
+  EXPECT_EQ(ea.front(), "q2 upper engaged");
   const auto& w = c.summary.warnings;
   EXPECT_TRUE(std::any_of(w.begin(), w.end(), [](const std::string& s) {
     return s.find("limit stop") != std::string::npos;

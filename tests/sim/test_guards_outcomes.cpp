@@ -99,6 +99,9 @@ TEST(Outcomes, AGuardThatNeverFiresIsReportedAtTheEndTime) {
   EXPECT_EQ(r.summary.outcome.status, Outcome::Status::GuardNeverFired);
   EXPECT_NEAR(r.summary.outcome.time, 0.2, 1e-12);
   EXPECT_EQ(r.trace->rows(), 201u);
+  // distinct from a failed run: the simulation is complete, the task did not end
+  EXPECT_FALSE(r.summary.outcome.ok());
+  EXPECT_TRUE(r.summary.outcome.complete());
 }
 
 TEST(Outcomes, NegativeDampingDiverges) {

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# CLI test of `hic-sim run`: the exit codes of docs/reliability.md (0, 1, 2, 3, 130, 143), the
+# CLI test of `hic-sim run`: the exit codes of docs/reliability.md (0, 1, 2, 3, 4, 130, 143), the
 # trace as FILE or FILE.incomplete, output paths that are not regular files, the run size
 # limits, stale temporary files; and traces read back by `diff` from pipes, FIFOs and stdin.
 # Usage: test_run.sh HIC_SIM SOURCE_DIR
@@ -52,6 +52,15 @@ no_temporaries fail.csv
 cp fail.csv.incomplete before.incomplete
 expect_exit 0 "$fig5" -o fail.csv
 [ -f fail.csv ] || fail "fail.csv not written by the second run"
+
+# --- 4: the end time while a guard waits: the trace complete under its name, distinct ------
+scenario waiting.json 's["duration"] = 0.3; s["stages"][0].pop("timeout", None); s["stages"][0]["transitions"] = [{"when": "F1 > 1000", "to": "end"}]'
+expect_exit 4 waiting.json -o waiting.csv --json
+expect_in err "end time reached while a guard waits"
+[ -f waiting.csv ] || fail "a run that reached its end time while waiting left no waiting.csv"
+[ -e waiting.csv.incomplete ] && fail "a run that reached its end time was kept as .incomplete"
+"$PY" -c "import json,sys; r=json.load(open(sys.argv[1])); o=r['outcome']; sys.exit(0 if (o['status'], o['complete'], r['ok'], r['trace']['complete']) == ('guard never fired', True, False, True) else 1)" out ||
+  fail "--json does not say: guard never fired, complete, not ok"
 
 # --- 2: bad input or usage; nothing written --------------------------------------------------
 expect_exit 2 does-not-exist.json -o none.csv
