@@ -86,7 +86,7 @@ py::dict run(const PyScenario& scenario, int every, bool strict) {
       sink = std::make_unique<MemorySink>(columns.size());
       summary = pipeline.run(sink.get(), every);
       context = pipeline.context();
-      context.trace_complete = summary.outcome.ok();
+      context.trace_complete = summary.outcome.complete();
     }
   }
   if (refused) {

@@ -13,7 +13,7 @@ namespace {
 // A sweep uses a handful of URDF files; beyond this many parses the library starts afresh.
 constexpr std::size_t kKeptParses = 16;
 
-using Key = std::tuple<std::uint64_t, std::string, std::string>;  // content, base, tip
+using Key = std::tuple<std::uint64_t, std::string, std::string, bool>;  // content, base, tip, lump
 
 struct Library {
   std::mutex mutex;
@@ -28,11 +28,11 @@ Library& library() {
 }  // namespace
 
 std::shared_ptr<const LoadedUrdf> load_urdf(const std::string& path, const std::string& base,
-                                            const std::string& tip) {
+                                            const std::string& tip, bool lump_below_tip) {
   const std::string text = read_bounded(path, "cannot read the URDF file");
   Fingerprint hash;
   hash.add(text);
-  const Key key{hash.value(), base, tip};
+  const Key key{hash.value(), base, tip, lump_below_tip};
   Library& lib = library();
   {
     const std::lock_guard<std::mutex> lock(lib.mutex);
@@ -42,7 +42,7 @@ std::shared_ptr<const LoadedUrdf> load_urdf(const std::string& path, const std::
   auto loaded = std::make_shared<LoadedUrdf>();
   loaded->path = path;
   loaded->content_hash = hash.value();
-  loaded->chain = urdf_chain_from_text(text, base, tip, path);
+  loaded->chain = urdf_chain_from_text(text, base, tip, path, lump_below_tip);
   const std::lock_guard<std::mutex> lock(lib.mutex);
   if (lib.parses.size() >= kKeptParses) lib.parses.clear();
   lib.parses[key] = loaded;

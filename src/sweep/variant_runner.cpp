@@ -202,7 +202,7 @@ void VariantRunner::fill_run(const Variant& v, RowBuilder& row, const std::strin
     sink = std::make_unique<TraceFileSink>(*trace);
   }
   const sim::RunSummary summary = pipeline.run(sink.get(), spec_->trace.every);
-  if (trace) summary.outcome.ok() ? trace->finish() : trace->finish_incomplete();
+  if (trace) summary.outcome.complete() ? trace->finish() : trace->finish_incomplete();
 
   status = status_word(sim::to_string(summary.outcome.status));
   row.set("message", summary.outcome.message);
