@@ -3,7 +3,8 @@
 #   P/lib/libhic_*.a                           the layer libraries
 #   P/include/hicsim/<layer>/*.h               their public headers, same relative paths
 #   P/lib/cmake/hicsim/hicsimConfig.cmake      find_package(hicsim): target hicsim::hicsim
-#   P/share/hic-sim/{schemas,scenarios}        the JSON Schema and the shipped scenarios
+#   P/share/hic-sim/{schemas,scenarios,models} the JSON Schema, the shipped scenarios, their URDFs
+#   P/share/doc/hic-sim                        README.md, docs/*.md, copyright
 #   P/<site dir>/hicsim                        the Python module (cmake/HicSimPython.cmake)
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -88,6 +89,14 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/schemas/ DESTINATION ${HIC_SIM_DATA_INST
         COMPONENT runtime FILES_MATCHING PATTERN "*.json")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/ DESTINATION ${HIC_SIM_DATA_INSTALL_DIR}/scenarios
         COMPONENT runtime FILES_MATCHING PATTERN "*.json")
+# The URDF models beside them: the shipped scenarios name ../models/*.urdf.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/ DESTINATION ${HIC_SIM_DATA_INSTALL_DIR}/models
+        COMPONENT runtime FILES_MATCHING PATTERN "*.urdf")
+# The documentation (the metrics, formats and exit codes the tools refer to) and the
+# copyright file Debian's policy asks for, in share/doc/hic-sim.
+file(GLOB _hic_docs ${PROJECT_SOURCE_DIR}/docs/*.md)
+install(FILES ${PROJECT_SOURCE_DIR}/README.md ${_hic_docs} ${PROJECT_SOURCE_DIR}/packaging/copyright
+        DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
 
 # The packages the exported targets name; a layer with another dependency appends its
 # find_dependency(...) line here.

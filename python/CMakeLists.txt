@@ -8,6 +8,8 @@ pybind11_add_module(hicsim_core MODULE
   src/errors.cpp
   src/py_scenario.cpp
   src/py_run.cpp
+  src/python_interrupt.cpp
+  src/py_sweep.cpp
   src/py_analysis.cpp
 )
 target_link_libraries(hicsim_core PRIVATE hic_core hic_warnings)

@@ -19,17 +19,43 @@ whose ``pointer`` attribute is the JSON pointer of the bad value.
 """
 from __future__ import annotations
 
+import json
 import os
-from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence, Union
+import sys
+import tempfile
+from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
-from . import _core
+
+
+def _compiled_for_another_python(error: ImportError) -> ImportError:
+    """An ImportError naming the Python the compiled part was built for and this one, when
+    that is why _core does not load (rather than "partially initialized module")."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    tags = sorted({name.split(".")[1] for name in os.listdir(here)
+                   if name.startswith("_core.") and name.endswith(".so") and name.count(".") >= 2})
+    running = f"{sys.version_info.major}.{sys.version_info.minor}"
+    if not tags or sys.implementation.cache_tag in " ".join(tags):
+        return error
+    built = ", ".join(f"{t.split('-')[0]} {t.split('-')[1][0]}.{t.split('-')[1][1:]}"
+                      if t.count("-") >= 1 and t.split("-")[1][1:].isdigit() else t for t in tags)
+    return ImportError(
+        f"hicsim's compiled part (in {here}) was built for {built}, but this is "
+        f"{sys.implementation.name} {running} ({sys.executable}): run it with that Python, or "
+        f"build hicsim for this one (pip install . with it, or cmake -DPython3_EXECUTABLE="
+        f"{sys.executable}); docs/python.md")
+
+
+try:
+    from . import _core
+except ImportError as _error:
+    raise _compiled_for_another_python(_error) from _error
 from ._core import InputError, Scenario, Trace
 
 __all__ = [
     "InputError", "Scenario", "Trace", "Outcome", "RunResult", "run", "check_duality",
-    "analyze", "diff", "read_trace", "__version__",
+    "analyze", "diff", "read_trace", "sweep", "sweep_grid", "__version__",
 ]
 __version__: str = _core.__version__
 
@@ -130,17 +156,34 @@ class RunResult:
                 f"{len(self)} rows x {len(self.trace)} columns>")
 
 
-def run(scenario: Scenario, every: Optional[int] = None) -> RunResult:
+def run(scenario: Scenario, every: Optional[int] = None, *, allow_long: bool = False) -> RunResult:
     """Runs ``scenario`` from its initial state to the end (or the first failure), in memory.
 
     ``every``: one trace row every N controller samples (default: the scenario's
     ``output.every``, as ``hic-sim run``); the last sample is always kept. A failed run is a
     result with ``outcome.ok`` False, not an exception; a design that cannot be simulated
-    raises InputError. The GIL is released while it runs: Python threads run variants in
-    parallel (one Scenario may be shared by all of them)."""
+    raises InputError. A run above the CLI's size limits (1e8 controller samples, or a trace
+    of over 4 GiB as CSV; docs/reliability.md) raises InputError unless ``allow_long``.
+
+    Ctrl-C (SIGINT, a notebook's interrupt) stops the run within a few ms: the signal's
+    exception (KeyboardInterrupt) is raised with the rows up to the stop kept as its
+    ``partial_result`` attribute, a RunResult whose outcome is "interrupted". The GIL is
+    released while it runs: Python threads run variants in parallel (one Scenario may be
+    shared by all of them)."""
     if every is not None and every < 1:
         raise ValueError("every must be a positive number of samples")
-    return RunResult(scenario, _core.run(scenario, every or 0))
+    raw = _core.run(scenario, every or 0, bool(allow_long))
+    result = RunResult(scenario, raw)
+    _raise_interrupt(raw.pop("interrupt", None), result)
+    return result
+
+
+def _raise_interrupt(exception: Optional[BaseException], partial: Any) -> None:
+    """Re-raises what a signal handler raised during a C++ call, with what was done so far."""
+    if exception is None:
+        return
+    exception.partial_result = partial  # type: ignore[attr-defined]
+    raise exception
 
 
 def check_duality(scenario: Optional[Scenario] = None, *, env: Optional[str] = None,
@@ -233,3 +276,95 @@ def diff(expected: TraceLike, actual: TraceLike, *, atol: Optional[float] = None
                       DEFAULT_RTOL if rtol is None else float(rtol),
                       {str(k): dict(v) for k, v in (tolerances or {}).items()},
                       bool(interpolate), [str(c) for c in ignore])
+
+
+SweepLike = Union[str, "os.PathLike[str]", Mapping[str, Any]]
+
+
+def _sweep_source(sweep: SweepLike, label: str) -> Tuple[str, str, str, str]:
+    """(path, text, label, base_dir) for _core: a file, or a document whose relative scenario
+    paths are read from the working directory."""
+    if isinstance(sweep, Mapping):
+        return "", json.dumps(sweep, default=_json_default), label, os.getcwd()
+    return os.fsdecode(sweep), "", "", ""
+
+
+def _json_default(value: Any) -> Any:
+    if isinstance(value, (np.generic, np.ndarray)):
+        return value.tolist()
+    if isinstance(value, os.PathLike):
+        return os.fspath(value)
+    raise TypeError(f"a value of type {type(value).__name__} has no JSON form")
+
+
+def sweep_grid(sweep: SweepLike) -> Dict[str, np.ndarray]:
+    """The values each grid parameter of the sweep takes (docs/sweep.md): ``linspace`` equals
+    ``numpy.linspace`` and ``logspace`` ``numpy.geomspace``, bit for bit."""
+    return {name: np.asarray(values, dtype=float)
+            for name, values in _core.sweep_grid(*_sweep_source(sweep, "<dict>")).items()}
+
+
+def _progress_callback(progress: Any):
+    """(callback, close) for a progress argument: True a tqdm bar when tqdm is installed (a
+    line on stderr otherwise), a callable itself, False none."""
+    if progress is False or progress is None:
+        return None, lambda: None
+    if callable(progress):
+        return progress, lambda: None
+    try:
+        from tqdm.auto import tqdm
+    except ImportError:
+        def line(done: int, failed: int, total: int) -> None:
+            print(f"\rsweep: {done}/{total}, {failed} not completed", end="", file=sys.stderr)
+        return line, lambda: print(file=sys.stderr)
+    bar: List[Any] = []
+
+    def update(done: int, failed: int, total: int) -> None:
+        if not bar:
+            bar.append(tqdm(total=total, unit="variant"))
+        bar[0].n = done
+        bar[0].set_postfix(failed=failed, refresh=False)
+        bar[0].refresh()
+
+    return update, lambda: bar and bar[0].close()
+
+
+def _read_results(csv: str):
+    try:
+        import pandas
+    except ImportError as e:  # pandas is optional
+        raise ImportError("hicsim.sweep needs pandas (Debian: python3-pandas)") from e
+    # round_trip: the shortest decimals the sweep writes read back to the very doubles.
+    return pandas.read_csv(csv, float_precision="round_trip")
+
+
+def sweep(sweep: SweepLike, jobs: Optional[int] = None, progress: Any = True,
+          out: Union[None, str, "os.PathLike[str]"] = None):
+    """Runs a parameter study (docs/sweep.md) as ``hic-sim sweep`` does and returns its
+    results as a pandas DataFrame: the columns of the CLI's ``results.csv``, the same values
+    bit for bit, one row per variant in index order.
+
+    ``sweep``: a sweep file, or a dict shaped like one (relative scenario paths from the
+    working directory). ``jobs``: worker threads (default: all cores). ``progress``: True a
+    tqdm bar when tqdm is installed (Debian python3-tqdm; a line on stderr otherwise), a
+    callable ``progress(done, failed, total)``, or False. ``out``: a directory that keeps
+    ``results.csv``/``results.jsonl``; a sweep started there before (and stopped) continues
+    where it stopped, and one of another sweep is an InputError. Without ``out`` the results
+    live in a temporary directory that is removed.
+
+    Ctrl-C stops the workers within a few ms; the signal's exception (KeyboardInterrupt) is
+    raised with ``partial_result``, the DataFrame of the variants finished (also in ``out``,
+    to be continued by the same call)."""
+    if jobs is not None and int(jobs) < 1:
+        raise ValueError("jobs must be a positive number of threads")
+    callback, close = _progress_callback(progress)
+    with tempfile.TemporaryDirectory(prefix="hicsim-sweep-") as scratch:
+        out_dir = os.fsdecode(out) if out is not None else scratch
+        try:
+            report = _core.sweep(*_sweep_source(sweep, "<dict>"), out_dir, int(jobs or 0),
+                                 callback)
+        finally:
+            close()
+        table = _read_results(report["csv"])
+    _raise_interrupt(report.pop("interrupt", None), table)
+    return table

@@ -7,6 +7,7 @@
 #include "py_analysis.h"
 #include "py_run.h"
 #include "py_scenario.h"
+#include "py_sweep.h"
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "hic-sim's engine, bound with pybind11; use the package hicsim, not this module.";
@@ -15,4 +16,5 @@ PYBIND11_MODULE(_core, m) {
   hicsim::bind_scenario(m);
   hicsim::bind_run(m);
   hicsim::bind_analysis(m);
+  hicsim::bind_sweep(m);
 }

@@ -12,8 +12,10 @@
 #include "common/error.h"
 #include "engine/simulation.h"
 #include "io/run_report.h"
+#include "io/run_size.h"
 #include "json_to_python.h"
 #include "py_scenario.h"
+#include "python_interrupt.h"
 
 namespace py = pybind11;
 
@@ -66,24 +68,36 @@ py::array_t<T> to_array(const std::vector<T>& v) {
   return out;
 }
 
-// Returns the pieces hicsim.RunResult is made of (python/hicsim/__init__.py).
-py::dict run(const PyScenario& scenario, int every) {
+// The CLI's run size limits (io/run_size.h), in the Python spelling.
+void check_run_size(const hic::scenario::Scenario& s, std::size_t columns, int every) {
+  hic::io::check_run_size(s, columns, every, true, {"every=", "", "allow_long=True"});
+}
+
+// Returns the pieces hicsim.RunResult is made of (python/hicsim/__init__.py); "interrupt" is
+// the exception a signal handler raised during the run (then the rows are those up to the
+// stop), or None.
+py::dict run(const PyScenario& scenario, int every, bool allow_long) {
   if (every < 0) throw hic::InputError("every must be a positive number of samples");
   std::vector<std::string> columns;
   hic::sim::RunSummary summary;
   std::unique_ptr<MemorySink> sink;
+  const PythonSignalCheck interrupt;
+  hic::io::DesignChecks checks;
   {
     // Building the simulation checks the design (it may throw InputError): also without the GIL.
     py::gil_scoped_release release;
+    // The checks `hic-sim run` makes before it integrates, so that .summary equals run --json
+    // (before the run, as the CLI: an interrupted run returns at once).
+    checks = hic::analysis::check_design(*scenario.model).summary();
     hic::sim::Simulation simulation(scenario.model);
     columns = simulation.trace_columns();
+    every = every > 0 ? every : scenario.model->output.every;
+    if (!allow_long) check_run_size(*scenario.model, columns.size(), every);
     sink = std::make_unique<MemorySink>(columns.size());
-    summary = simulation.run(sink.get(), every > 0 ? every : scenario.model->output.every);
+    summary = simulation.run(sink.get(), every);
   }
-  // The checks `hic-sim run` makes before it integrates, so that .summary equals run --json.
   const hic::io::RunContext context{scenario.model->name, scenario.model->file, "",
-                                    summary.outcome.ok(),
-                                    hic::analysis::check_design(*scenario.model).summary()};
+                                    summary.outcome.ok(), checks};
   const std::size_t rows = sink->rows();
   py::array_t<double> values({static_cast<py::ssize_t>(columns.size()),
                               static_cast<py::ssize_t>(rows)});
@@ -100,15 +114,17 @@ py::dict run(const PyScenario& scenario, int every) {
   out["stage_names"] = sink->stages();
   out["values"] = values;
   out["summary"] = to_python(hic::io::run_report_json(summary, context));
+  out["interrupt"] = interrupt.exception();
   return out;
 }
 
 }  // namespace
 
 void bind_run(py::module_& m) {
-  m.def("run", &run, py::arg("scenario"), py::arg("every") = 0,
+  m.def("run", &run, py::arg("scenario"), py::arg("every") = 0, py::arg("allow_long") = false,
         "Runs `scenario` in memory (every: trace rows per controller samples, 0 = the "
-        "scenario's output.every). The GIL is released while the simulation runs.");
+        "scenario's output.every; allow_long lifts the run size limits). The GIL is released "
+        "while the simulation runs; Python's signals are polled every few ms.");
 }
 
 }  // namespace hicsim

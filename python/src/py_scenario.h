@@ -17,9 +17,12 @@ struct PyScenario {
   std::string label;  // the file, or what the text was called
   hic::scenario::ParameterMap overrides;
   std::shared_ptr<const hic::scenario::Scenario> model;
+  std::string base_dir;  // absolute: the folder the document's relative paths (URDF) are in
 
   static PyScenario from_document(nlohmann::json document, std::string label,
                                   hic::scenario::ParameterMap overrides);
+  // The document with its relative paths made absolute (so that it loads from anywhere).
+  nlohmann::json portable_document() const;
 };
 
 void bind_scenario(pybind11::module_& m);

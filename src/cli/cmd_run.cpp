@@ -14,7 +14,6 @@
 #include "cli/guarded.h"
 #include "cli/inputs.h"
 #include "common/error.h"
-#include "algebra/polynomial.h"
 #include "common/interrupt.h"
 #include "io/run_report.h"
 #include "io/run_size.h"
@@ -76,28 +75,6 @@ class WriterSink final : public sim::TraceSink {
   io::TraceWriter& writer_;
 };
 
-std::string number(double value) { return format_number(value); }
-
-// A run far larger than any figure of the paper is most likely a typo (1e9 s for 1e0 s):
-// refused before it starts, exit 2, unless --allow-long.
-void check_run_size(const scenario::Scenario& s, std::size_t columns, int every, bool trace) {
-  const io::RunSize size = io::estimate_run_size(s, columns, every, trace);
-  if (size.within_limits()) return;
-  std::string message = "a run of " + number(s.duration) + " s at " +
-                        number(s.controller.sample_rate) + " Hz is " + number(size.samples) +
-                        " controller samples";
-  if (trace) message += " and would write up to " + number(size.trace_bytes / 1e9) + " GB of trace";
-  message += " (limits: " + number(io::kMaxRunSamples) + " samples, " +
-             number(io::kMaxTraceBytes / 1e9) + " GB)";
-  const std::int64_t every_needed = io::every_within_limits(s, columns);
-  if (trace && size.samples <= io::kMaxRunSamples && every_needed > 0) {
-    message += "; write fewer rows with --every " + std::to_string(every_needed) +
-               " (or more), or --no-trace";
-  }
-  message += "; --allow-long runs it anyway";
-  throw InputError(message, Location{s.file, "/duration", std::nullopt});
-}
-
 // A write error (disk full, EFBIG under ulimit -f) in the middle of the run: keep the rows
 // written so far as FILE.incomplete and say so in the message (exit 3).
 [[noreturn]] void fail_writing(io::TraceWriter& writer, const IoError& error) {
@@ -131,7 +108,7 @@ int run_scenario(const RunOptions& o) {
                              std::to_string(s.duration) + " s at " +
                              std::to_string(s.controller.sample_rate) + " Hz");
   const int every = o.every > 0 ? o.every : s.output.every;
-  if (!o.allow_long) check_run_size(s, simulation.trace_columns().size(), every, !o.no_trace);
+  if (!o.allow_long) io::check_run_size(s, simulation.trace_columns().size(), every, !o.no_trace);
 
   io::RunContext context{s.name, s.file, "", true, checks.summary()};
   std::optional<io::TraceWriter> writer;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "io/parameter_overrides.h"
 #include "io/trace_reader.h"
 #include "scenario/scenario.h"
 
@@ -19,10 +20,7 @@ inline constexpr const char* kStdinLabel = "<stdin>";
 std::string read_stdin_once();
 
 // --param texts, "NAME=EXPR" each: parsed, with every NAME checked and given once.
-struct ParamAssignment {
-  std::string name;
-  std::string text;  // EXPR as given
-};
+using ParamAssignment = io::ParamAssignment;
 std::vector<ParamAssignment> parse_params(const std::vector<std::string>& texts);
 
 // The values of `params` when they may only refer to one another (check-duality --env):

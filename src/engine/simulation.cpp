@@ -324,7 +324,11 @@ struct Loop {
       f.force_error = f.F - f.Fm;
       summary.axes.push_back(f);
     }
-    if (!state.joint) summary.stage_metrics = metrics.results();
+    // Not for an interrupted run: they take a pass over every sample's history (tens of ms per
+    // million samples), and a stop must be prompt; the entry cut short has no step end anyway.
+    if (!state.joint && summary.outcome.status != Outcome::Status::Interrupted) {
+      summary.stage_metrics = metrics.results();
+    }
     summary.plant_values = plant.final_values(solver.state());
     summary.warnings = plant.warnings();
     if (state.joint) {

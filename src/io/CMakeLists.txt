@@ -3,6 +3,7 @@ target_sources(hic_io PRIVATE
   trace_reader.cpp
   trace_writer.cpp
   run_size.cpp
+  parameter_overrides.cpp
   run_report.cpp
   builtin_scenarios.cpp
   json_document.cpp

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "algebra/polynomial.h"
+#include "common/error.h"
 #include "io/trace_writer.h"
 
 namespace hic::io {
@@ -58,6 +60,28 @@ std::int64_t every_within_limits(const scenario::Scenario& scenario, std::size_t
     ++every;
   }
   return every;
+}
+
+void check_run_size(const scenario::Scenario& s, std::size_t columns, int every, bool with_trace,
+                    const RunSizeOptionNames& names) {
+  const RunSize size = estimate_run_size(s, columns, every, with_trace);
+  if (size.within_limits()) return;
+  const auto number = [](double value) { return format_number(value); };
+  std::string message = "a run of " + number(s.duration) + " s at " +
+                        number(s.controller.sample_rate) + " Hz is " + number(size.samples) +
+                        " controller samples";
+  if (with_trace) {
+    message += " and would write up to " + number(size.trace_bytes / 1e9) + " GB of trace";
+  }
+  message += " (limits: " + number(kMaxRunSamples) + " samples, " +
+             number(kMaxTraceBytes / 1e9) + " GB)";
+  const std::int64_t every_needed = every_within_limits(s, columns);
+  if (with_trace && size.samples <= kMaxRunSamples && every_needed > 0) {
+    message += "; write fewer rows with " + names.every + std::to_string(every_needed) +
+               " (or more)" + (names.no_trace.empty() ? "" : ", or " + names.no_trace);
+  }
+  message += "; " + names.allow_long + " runs it anyway";
+  throw InputError(message, Location{s.file, "/duration", std::nullopt});
 }
 
 }  // namespace hic::io

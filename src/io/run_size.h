@@ -5,6 +5,7 @@
 // are docs/reliability.md, "Run size limits"; `hic-sim run --allow-long` lifts them.
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 #include "scenario/scenario.h"
 
@@ -30,5 +31,19 @@ RunSize estimate_run_size(const scenario::Scenario& scenario, std::size_t column
 // The smallest `every` that brings the trace under kMaxTraceBytes (0 when no `every` can,
 // because the number of samples itself is above kMaxRunSamples).
 std::int64_t every_within_limits(const scenario::Scenario& scenario, std::size_t columns);
+
+// How the caller's user spells the options a refusal suggests: the CLI's by default, the
+// Python module's "every=" and "allow_long=True". An empty `no_trace`: there is no such option.
+struct RunSizeOptionNames {
+  std::string every = "--every ";
+  std::string no_trace = "--no-trace";
+  std::string allow_long = "--allow-long";
+};
+
+// A run far larger than any figure of the paper is most likely a typo (1e9 s for 1e0 s):
+// throws InputError at /duration, saying how big the run is and how to make it fit (a larger
+// `every`) or allow it, when estimate_run_size() is above the limits.
+void check_run_size(const scenario::Scenario& scenario, std::size_t columns, int every,
+                    bool with_trace, const RunSizeOptionNames& names = {});
 
 }  // namespace hic::io

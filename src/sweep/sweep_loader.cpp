@@ -84,6 +84,32 @@ std::vector<BaseScenario> read_bases(const JsonObject& top, const std::string& b
   return bases;
 }
 
+// numpy.linspace(low, high, n), operation for operation (numpy/core/function_base.py), so
+// that a grid equals numpy's bit for bit: k * step + low, with step = (high - low) / (n - 1)
+// (k / (n - 1) * (high - low) when that step underflows to 0).
+std::vector<double> linear_grid(double low, double high, std::int64_t n) {
+  std::vector<double> values(static_cast<std::size_t>(n), low);
+  if (n == 1) return values;
+  const double delta = high - low;
+  const double div = static_cast<double>(n - 1);
+  const double step = delta / div;
+  for (std::int64_t k = 0; k < n; ++k) {
+    const double scaled = step == 0.0 ? static_cast<double>(k) / div * delta
+                                      : static_cast<double>(k) * step;
+    values[static_cast<std::size_t>(k)] = scaled + low;
+  }
+  return values;
+}
+
+// numpy.geomspace(low, high, n) for low, high > 0: 10 ** linspace(log10 low, log10 high, n).
+// Bit for bit where numpy uses the C library's log10 and pow (not its AVX-512 SVML loops,
+// which differ in the last bit; docs/sweep.md).
+std::vector<double> geometric_grid(double low, double high, std::int64_t n) {
+  std::vector<double> values = linear_grid(std::log10(low), std::log10(high), n);
+  for (double& v : values) v = std::pow(10.0, v);
+  return values;
+}
+
 // [low, high, n] of linspace / logspace.
 std::vector<double> read_spacing(const JsonReader& reader, const nlohmann::json& value,
                                  const std::string& pointer, bool geometric) {
@@ -97,12 +123,8 @@ std::vector<double> read_spacing(const JsonReader& reader, const nlohmann::json&
   const auto n = items[2].get<std::int64_t>();
   if (geometric && (low <= 0 || high <= 0))
     reader.fail(pointer, "logspace needs low > 0 and high > 0");
-  std::vector<double> values;
-  for (std::int64_t k = 0; k < n; ++k) {
-    const double f = n == 1 ? 0.0 : static_cast<double>(k) / static_cast<double>(n - 1);
-    values.push_back(geometric ? std::exp(std::log(low) + f * (std::log(high) - std::log(low)))
-                               : low + f * (high - low));
-  }
+  std::vector<double> values =
+      geometric ? geometric_grid(low, high, n) : linear_grid(low, high, n);
   values.front() = low;  // exact end points
   if (n > 1) values.back() = high;
   return values;

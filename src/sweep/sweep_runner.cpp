@@ -100,7 +100,8 @@ class RowQueue {
     std::unique_lock lock(mutex_);
     while (written_ < size && done[static_cast<std::size_t>(written_)]) ++written_;
     if (!drain) {
-      arrived_.wait_for(lock, std::chrono::milliseconds(200),
+      // Short enough that the caller polls its stop request (interrupt.h) every few ms.
+      arrived_.wait_for(lock, std::chrono::milliseconds(20),
                         [&] { return ready_.count(written_) > 0; });
     }
     std::vector<std::optional<Row>> out;
@@ -171,8 +172,10 @@ RunReport run_sweep(const SweepSpec& spec, const RunOptions& options, std::ostre
   RowQueue queue(64L * jobs);
   std::atomic<std::int64_t> failed{0};
   std::vector<std::thread> workers;
+  InterruptCheck* const caller_check = thread_interrupt_check();  // the workers stop with it
   for (int w = 0; w < jobs; ++w) {
     workers.emplace_back([&] {
+      const ScopedInterruptCheck check(caller_check);
       for (std::int64_t p; (p = queue.take(done, slice.size())) >= 0;) {
         Row row = runner.run(slice.index(p), trace_dir);
         if (row.status == "interrupted") {
@@ -201,13 +204,21 @@ RunReport run_sweep(const SweepSpec& spec, const RunOptions& options, std::ostre
     appender.flush();
   };
   try {
+    std::int64_t reported = -1;
+    const auto report_progress = [&] {
+      if (!options.on_progress || report.ran == reported) return;
+      reported = report.ran;
+      options.on_progress(report.ran, failed.load(), slice.size() - report.skipped);
+    };
     while (report.ran + lost < slice.size() - report.skipped) {
       write_ready(false);
       progress.update(report.ran, failed.load());
+      report_progress();
       if (interrupt_requested()) break;
     }
     for (auto& t : workers) t.join();
     write_ready(true);
+    report_progress();
     appender.close();
   } catch (...) {
     // The output failed (disk full, ...): let the workers end before reporting it.

@@ -4,6 +4,7 @@
 // flat in the number of variants), progress on stderr, a clean stop on SIGINT/SIGTERM
 // (hic::interrupt_requested) with every finished row on disk, and --resume.
 #include <cstdint>
+#include <functional>
 #include <iosfwd>
 #include <string>
 
@@ -18,6 +19,9 @@ struct RunOptions {
   std::int64_t shard = 0, shards = 1;  // run the variants with index % shards == shard
   enum class Progress { Auto, Bar, Summary, None };
   Progress progress = Progress::Auto;  // Auto: a bar when stderr is a terminal
+  // Called on the calling thread when rows were written: (rows run now, of them failed,
+  // rows this run has to run); the Python module's progress bar.
+  std::function<void(std::int64_t, std::int64_t, std::int64_t)> on_progress;
 };
 
 struct RunReport {

@@ -21,8 +21,15 @@ cmake --install "$BUILD" --prefix "$P" >"$WORK/install.log" 2>&1 ||
 for f in bin/hic-sim lib/cmake/hicsim/hicsimConfig.cmake lib/cmake/hicsim/hicsimConfigVersion.cmake \
          lib/cmake/hicsim/hicsimTargets.cmake include/hicsim/engine/simulation.h \
          include/hicsim/hic/version.h share/hic-sim/schemas/scenario.schema.json \
-         share/hic-sim/scenarios/peg_in_hole.json; do
+         share/hic-sim/scenarios/peg_in_hole.json share/hic-sim/models/rp_arm.urdf \
+         share/doc/hic-sim/copyright share/doc/hic-sim/README.md share/doc/hic-sim/python.md; do
   [ -e "$P/$f" ] || fail "not installed: $f"
+done
+# Every shipped scenario loads from the prefix alone (the URDFs they name are beside them).
+for s in "$SRC"/scenarios/*.json; do
+  (cd "$WORK" && "$P/bin/hic-sim" validate "$P/share/hic-sim/scenarios/$(basename "$s")" \
+     >/dev/null 2>"$WORK/validate.log") ||
+    fail "installed scenarios/$(basename "$s"): $(cat "$WORK/validate.log")"
 done
 ls "$P"/lib/libhic_*.a >/dev/null 2>&1 || fail "no libhic_*.a installed"
 # Only public headers: not the CLI's, not the loader's private parts.
