@@ -54,8 +54,8 @@ except ImportError as _error:
 from ._core import InputError, Scenario, Trace
 
 __all__ = [
-    "InputError", "Scenario", "Trace", "Outcome", "RunResult", "run", "check_duality",
-    "analyze", "diff", "read_trace", "sweep", "sweep_grid", "__version__",
+    "InputError", "DesignCheckError", "Scenario", "Trace", "Outcome", "RunResult", "run",
+    "check_duality", "analyze", "diff", "read_trace", "sweep", "sweep_grid", "__version__",
 ]
 __version__: str = _core.__version__
 
@@ -156,14 +156,28 @@ class RunResult:
                 f"{len(self)} rows x {len(self.trace)} columns>")
 
 
-def run(scenario: Scenario, every: Optional[int] = None, *, allow_long: bool = False) -> RunResult:
-    """Runs ``scenario`` from its initial state to the end (or the first failure), in memory.
+class DesignCheckError(RuntimeError):
+    """``run(..., strict=True)`` refused: a design check of check-duality failed (as
+    ``hic-sim run --strict``, exit 1). ``reasons``: one line per failed axis."""
+
+    def __init__(self, reasons: List[str]):
+        super().__init__("design check failed: " + "; ".join(reasons))
+        self.reasons = reasons
+
+
+def run(scenario: Scenario, every: Optional[int] = None, *, strict: bool = False,
+        allow_long: bool = False) -> RunResult:
+    """Runs ``scenario`` from its initial state to the end (or the first failure), in memory,
+    through the library's one run pipeline (the checks of check-duality, then the run), as
+    ``hic-sim run``.
 
     ``every``: one trace row every N controller samples (default: the scenario's
-    ``output.every``, as ``hic-sim run``); the last sample is always kept. A failed run is a
-    result with ``outcome.ok`` False, not an exception; a design that cannot be simulated
-    raises InputError. A run above the CLI's size limits (1e8 controller samples, or a trace
-    of over 4 GiB as CSV; docs/reliability.md) raises InputError unless ``allow_long``.
+    ``output.every``, as ``hic-sim run``); the last sample is always kept. ``strict``: a failed
+    design check raises DesignCheckError instead of running (``run --strict``); otherwise the
+    failures are warnings in ``summary["design_checks"]``. A failed run is a result with
+    ``outcome.ok`` False, not an exception; a design that cannot be simulated raises
+    InputError. A run above the CLI's size limits (1e8 controller samples, or a trace of over
+    4 GiB as CSV; docs/reliability.md) raises InputError unless ``allow_long``.
 
     Ctrl-C (SIGINT, a notebook's interrupt) stops the run within a few ms: the signal's
     exception (KeyboardInterrupt) is raised with the rows up to the stop kept as its
@@ -172,7 +186,10 @@ def run(scenario: Scenario, every: Optional[int] = None, *, allow_long: bool = F
     shared by all of them)."""
     if every is not None and every < 1:
         raise ValueError("every must be a positive number of samples")
-    raw = _core.run(scenario, every or 0, bool(allow_long))
+    raw = _core.run(scenario, every or 0, bool(strict), bool(allow_long))
+    if "refused" in raw:
+        _raise_interrupt(raw.get("interrupt"), None)
+        raise DesignCheckError(list(raw["refused"]))
     result = RunResult(scenario, raw)
     _raise_interrupt(raw.pop("interrupt", None), result)
     return result

@@ -8,9 +8,8 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
-#include "analysis/design_checks.h"
+#include "analysis/run_pipeline.h"
 #include "common/error.h"
-#include "engine/simulation.h"
 #include "io/run_report.h"
 #include "io/run_size.h"
 #include "json_to_python.h"
@@ -73,31 +72,40 @@ void check_run_size(const hic::scenario::Scenario& s, std::size_t columns, int e
   hic::io::check_run_size(s, columns, every, true, {"every=", "", "allow_long=True"});
 }
 
-// Returns the pieces hicsim.RunResult is made of (python/hicsim/__init__.py); "interrupt" is
-// the exception a signal handler raised during the run (then the rows are those up to the
-// stop), or None.
-py::dict run(const PyScenario& scenario, int every, bool allow_long) {
+// Returns the pieces hicsim.RunResult is made of (python/hicsim/__init__.py), or, when strict
+// refused the run, {"refused": [reasons]}. "interrupt" is the exception a signal handler raised
+// during the run (then the rows are those up to the stop), or None.
+py::dict run(const PyScenario& scenario, int every, bool strict, bool allow_long) {
   if (every < 0) throw hic::InputError("every must be a positive number of samples");
   std::vector<std::string> columns;
   hic::sim::RunSummary summary;
   std::unique_ptr<MemorySink> sink;
+  hic::io::RunContext context;
+  bool refused = false;
+  std::vector<std::string> reasons;
   const PythonSignalCheck interrupt;
-  hic::io::DesignChecks checks;
   {
-    // Building the simulation checks the design (it may throw InputError): also without the GIL.
+    // The checks and building the simulation (which may throw InputError) without the GIL.
     py::gil_scoped_release release;
-    // The checks `hic-sim run` makes before it integrates, so that .summary equals run --json
-    // (before the run, as the CLI: an interrupted run returns at once).
-    checks = hic::analysis::check_design(*scenario.model).summary();
-    hic::sim::Simulation simulation(scenario.model);
-    columns = simulation.trace_columns();
-    every = every > 0 ? every : scenario.model->output.every;
-    if (!allow_long) check_run_size(*scenario.model, columns.size(), every);
-    sink = std::make_unique<MemorySink>(columns.size());
-    summary = simulation.run(sink.get(), every);
+    hic::analysis::RunPipeline pipeline(scenario.model, {strict});
+    refused = pipeline.refused();
+    reasons = pipeline.refusal_reasons();
+    if (!refused) {
+      columns = pipeline.trace_columns();
+      every = every > 0 ? every : scenario.model->output.every;
+      if (!allow_long) check_run_size(*scenario.model, columns.size(), every);
+      sink = std::make_unique<MemorySink>(columns.size());
+      summary = pipeline.run(sink.get(), every);
+      context = pipeline.context();
+      context.trace_complete = summary.outcome.ok();
+    }
   }
-  const hic::io::RunContext context{scenario.model->name, scenario.model->file, "",
-                                    summary.outcome.ok(), checks};
+  if (refused) {
+    py::dict out;
+    out["refused"] = reasons;
+    out["interrupt"] = interrupt.exception();
+    return out;
+  }
   const std::size_t rows = sink->rows();
   py::array_t<double> values({static_cast<py::ssize_t>(columns.size()),
                               static_cast<py::ssize_t>(rows)});
@@ -121,10 +129,12 @@ py::dict run(const PyScenario& scenario, int every, bool allow_long) {
 }  // namespace
 
 void bind_run(py::module_& m) {
-  m.def("run", &run, py::arg("scenario"), py::arg("every") = 0, py::arg("allow_long") = false,
-        "Runs `scenario` in memory (every: trace rows per controller samples, 0 = the "
-        "scenario's output.every; allow_long lifts the run size limits). The GIL is released "
-        "while the simulation runs; Python's signals are polled every few ms.");
+  m.def("run", &run, py::arg("scenario"), py::arg("every") = 0, py::arg("strict") = false,
+        py::arg("allow_long") = false,
+        "Runs `scenario` in memory through the library's run pipeline (every: trace rows per "
+        "controller samples, 0 = the scenario's output.every; strict: a failed design check "
+        "refuses the run; allow_long lifts the run size limits). The GIL is released while it "
+        "runs; Python's signals are polled every few ms.");
 }
 
 }  // namespace hicsim
