@@ -50,7 +50,10 @@ def _compiled_for_another_python(error: ImportError) -> ImportError:
 try:
     from . import _core
 except ImportError as _error:
-    raise _compiled_for_another_python(_error) from _error
+    _explained = _compiled_for_another_python(_error)
+    if _explained is _error:
+        raise
+    raise _explained from None  # the original says "partially initialized module": misleading
 from ._core import InputError, Scenario, Trace
 
 __all__ = [
