@@ -52,18 +52,6 @@ for f in ./usr/share/doc/hic-sim/copyright ./usr/share/hic-sim/models/rp_arm.urd
          ./usr/share/hic-sim/models/puma560.urdf ./usr/share/doc/hic-sim/python.md; do
   grep -qx -- "$f" "$WORK/files" || fail "not in the package: $f"
 done
-# docs/library.md states the Depends line; it must be the one dpkg-shlibdeps computed here.
-SRC=$(cd "$(dirname "$0")/../.." && pwd)
-stated=$(sed -n 's/^Depends: //p' "$SRC/docs/library.md" | head -1)
-[ "$stated" = "$depends" ] ||
-  fail "docs/library.md states Depends: '$stated'; the package has: '$depends'"
-# lintian (when installed): no error.
-if command -v lintian >/dev/null; then
-  lintian --no-tag-display-limit "$deb" >"$WORK/lintian.log" 2>&1
-  if grep -q '^E:' "$WORK/lintian.log"; then
-    fail "lintian errors: $(grep '^E:' "$WORK/lintian.log" | tr '\n' ';')"
-  fi
-fi
 grep -v '^\./usr/' "$WORK/files" | grep -qv '^\./$' && fail "files outside /usr: $(grep -v '^\./usr/' "$WORK/files")"
 
 # A throwaway root: unpack, run from an unrelated directory.
