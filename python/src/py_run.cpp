@@ -11,8 +11,10 @@
 #include "analysis/run_pipeline.h"
 #include "common/error.h"
 #include "io/run_report.h"
+#include "io/run_size.h"
 #include "json_to_python.h"
 #include "py_scenario.h"
+#include "python_interrupt.h"
 
 namespace py = pybind11;
 
@@ -65,9 +67,15 @@ py::array_t<T> to_array(const std::vector<T>& v) {
   return out;
 }
 
+// The CLI's run size limits (io/run_size.h), in the Python spelling.
+void check_run_size(const hic::scenario::Scenario& s, std::size_t columns, int every) {
+  hic::io::check_run_size(s, columns, every, true, {"every=", "", "allow_long=True"});
+}
+
 // Returns the pieces hicsim.RunResult is made of (python/hicsim/__init__.py), or, when strict
-// refused the run, {"refused": [reasons]}.
-py::dict run(const PyScenario& scenario, int every, bool strict) {
+// refused the run, {"refused": [reasons]}. "interrupt" is the exception a signal handler raised
+// during the run (then the rows are those up to the stop), or None.
+py::dict run(const PyScenario& scenario, int every, bool strict, bool allow_long) {
   if (every < 0) throw hic::InputError("every must be a positive number of samples");
   std::vector<std::string> columns;
   hic::sim::RunSummary summary;
@@ -75,6 +83,7 @@ py::dict run(const PyScenario& scenario, int every, bool strict) {
   hic::io::RunContext context;
   bool refused = false;
   std::vector<std::string> reasons;
+  const PythonSignalCheck interrupt;
   {
     // The checks and building the simulation (which may throw InputError) without the GIL.
     py::gil_scoped_release release;
@@ -83,6 +92,8 @@ py::dict run(const PyScenario& scenario, int every, bool strict) {
     reasons = pipeline.refusal_reasons();
     if (!refused) {
       columns = pipeline.trace_columns();
+      every = every > 0 ? every : scenario.model->output.every;
+      if (!allow_long) check_run_size(*scenario.model, columns.size(), every);
       sink = std::make_unique<MemorySink>(columns.size());
       summary = pipeline.run(sink.get(), every);
       context = pipeline.context();
@@ -92,6 +103,7 @@ py::dict run(const PyScenario& scenario, int every, bool strict) {
   if (refused) {
     py::dict out;
     out["refused"] = reasons;
+    out["interrupt"] = interrupt.exception();
     return out;
   }
   const std::size_t rows = sink->rows();
@@ -110,6 +122,7 @@ py::dict run(const PyScenario& scenario, int every, bool strict) {
   out["stage_names"] = sink->stages();
   out["values"] = values;
   out["summary"] = to_python(hic::io::run_report_json(summary, context));
+  out["interrupt"] = interrupt.exception();
   return out;
 }
 
@@ -117,9 +130,11 @@ py::dict run(const PyScenario& scenario, int every, bool strict) {
 
 void bind_run(py::module_& m) {
   m.def("run", &run, py::arg("scenario"), py::arg("every") = 0, py::arg("strict") = false,
+        py::arg("allow_long") = false,
         "Runs `scenario` in memory through the library's run pipeline (every: trace rows per "
         "controller samples, 0 = the scenario's output.every; strict: a failed design check "
-        "refuses the run). The GIL is released while it runs.");
+        "refuses the run; allow_long lifts the run size limits). The GIL is released while it "
+        "runs; Python's signals are polled every few ms.");
 }
 
 }  // namespace hicsim

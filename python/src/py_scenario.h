@@ -19,9 +19,12 @@ struct PyScenario {
   hic::scenario::ParameterMap overrides;
   std::shared_ptr<const hic::scenario::Scenario> model;
   std::shared_ptr<const hic::engine::Model> compiled;  // engine/model.h, compiled once
+  std::string base_dir;  // absolute: the folder the document's relative paths (URDF) are in
 
   static PyScenario from_document(nlohmann::json document, std::string label,
                                   hic::scenario::ParameterMap overrides);
+  // The document with its relative paths made absolute (so that it loads from anywhere).
+  nlohmann::json portable_document() const;
 };
 
 void bind_scenario(pybind11::module_& m);

@@ -48,6 +48,10 @@ if [ -n "$PY" ]; then
   grep -q "^\./usr/$SITE/hicsim/_core\..*so$" "$WORK/files" || fail "no ./usr/$SITE/hicsim/_core*.so"
   grep -qx "./usr/$SITE/hicsim/__init__.py" "$WORK/files" || fail "no ./usr/$SITE/hicsim/__init__.py"
 fi
+for f in ./usr/share/doc/hic-sim/copyright ./usr/share/hic-sim/models/rp_arm.urdf \
+         ./usr/share/hic-sim/models/puma560.urdf ./usr/share/doc/hic-sim/python.md; do
+  grep -qx -- "$f" "$WORK/files" || fail "not in the package: $f"
+done
 grep -v '^\./usr/' "$WORK/files" | grep -qv '^\./$' && fail "files outside /usr: $(grep -v '^\./usr/' "$WORK/files")"
 
 # A throwaway root: unpack, run from an unrelated directory.
