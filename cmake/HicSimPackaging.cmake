@@ -115,8 +115,8 @@ install(FILES ${PROJECT_BINARY_DIR}/cmake/hicsimConfig.cmake
 
 # --- cpack -G DEB --------------------------------------------------------------------------
 # One package, hic-sim: the CLI, the Python module, the data and the C++ library. Runtime
-# Depends come from dpkg-shlibdeps (the libsundials-*, libmuparser, libstdc++ runtime
-# libraries the binary and the module load); the -dev packages a C++ consumer needs to
+# Depends come from dpkg-shlibdeps (the libmuparser, urdfdom, KDL, libstdc++ runtime
+# libraries the binary and the module load; SUNDIALS is linked statically); the -dev packages a C++ consumer needs to
 # compile against the headers are Suggests.
 set(CPACK_PACKAGE_NAME hic-sim)
 set(CPACK_PACKAGE_VENDOR "hic-sim")

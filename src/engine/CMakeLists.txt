@@ -1,14 +1,18 @@
 # The engine: the sample loop, the stage machine and guards, the integrators.
+# SUNDIALS is linked statically (Debian ships the PIC archives): two shared libraries fewer for
+# the dynamic loader at every start (docs/performance.md, "Start-up").
 target_link_libraries(hic_engine PUBLIC hic_plants hic_control hic_expr hic_scenario
-                      SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
-                      SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
-                      SUNDIALS::sunnonlinsolfixedpoint_shared)
+                      SUNDIALS::cvode_static SUNDIALS::arkode_static SUNDIALS::nvecserial_static
+                      SUNDIALS::sunmatrixdense_static SUNDIALS::sunlinsoldense_static
+                      SUNDIALS::sunnonlinsolfixedpoint_static)
 target_sources(hic_engine PRIVATE
   arkode_integrator.cpp
   cvode_integrator.cpp
   sundials_callbacks.cpp
   dopri5_integrator.cpp
   exact_zoh_integrator.cpp
+  rk4_integrator.cpp
+  root_search.cpp
   integrator_factory.cpp
   guard.cpp
   outcome.cpp

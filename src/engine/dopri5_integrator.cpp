@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "engine/root_search.h"
+
 namespace hic::sim {
 namespace {
 
@@ -28,7 +30,6 @@ constexpr double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700
 
 constexpr double kSafety = 0.9, kMinFactor = 0.2, kMaxFactor = 5.0;
 constexpr double kRootTime = 1e-12;  // s, width of the final root bracket
-constexpr int kMaxRootIterations = 200;
 constexpr long kMaxStepsPerAdvance = 100000;
 
 }  // namespace
@@ -154,42 +155,10 @@ bool Dopri5Integrator::locate_root(double h, double& theta_root) {
     rcont_[4][i] = h * (d1 * k_[0][i] + d3 * k_[2][i] + d4 * k_[3][i] + d5 * k_[4][i] +
                         d6 * k_[5][i] + d7 * k_[6][i]);
   }
-  // Illinois on each crossing function; the earliest wins.
-  double earliest = 1.0;
-  const double width = kRootTime / h;
-  for (std::size_t i = 0; i < m; ++i) {
-    if (!active_[i] || g1_[i] > 0.0) continue;
-    double a = 0.0, b = 1.0, ga = g0_[i], gb = g1_[i];
-    if (b > earliest) {
-      // Only a crossing before the earliest so far matters: is it already crossed there?
-      dense(earliest, tmp_.data());
-      plant_.roots(t_ + earliest * h, tmp_.data(), gm_.data());
-      if (gm_[i] > 0.0) continue;
-      b = earliest;
-      gb = gm_[i];
-    }
-    int side = 0;
-    for (int it = 0; it < kMaxRootIterations && b - a > width && gb < 0.0; ++it) {
-      double c = b - gb * (b - a) / (gb - ga);
-      if (!(c > a && c < b)) c = 0.5 * (a + b);
-      dense(c, tmp_.data());
-      plant_.roots(t_ + c * h, tmp_.data(), gm_.data());
-      const double gc = gm_[i];
-      if (gc <= 0.0) {
-        b = c;
-        gb = gc;
-        if (side == -1) ga *= 0.5;
-        side = -1;
-      } else {
-        a = c;
-        ga = gc;
-        if (side == +1) gb *= 0.5;
-        side = +1;
-      }
-    }
-    earliest = std::min(earliest, b);
-  }
-  theta_root = earliest;
+  const RootBracket bracket{root_count_, active_.data(), g0_.data(), g1_.data()};
+  theta_root = earliest_root(
+      plant_, t_, h, bracket, kRootTime / h, [this](double theta, double* y) { dense(theta, y); },
+      tmp_.data(), gm_.data());
   return true;
 }
 

@@ -4,6 +4,7 @@
 #include "engine/cvode_integrator.h"
 #include "engine/dopri5_integrator.h"
 #include "engine/exact_zoh_integrator.h"
+#include "engine/rk4_integrator.h"
 
 namespace hic::sim {
 
@@ -34,6 +35,8 @@ std::unique_ptr<Integrator> make_integrator(ControlledPlant& plant,
     case Method::Bdf:
     case Method::AdamsContinued:
       return std::make_unique<CvodeIntegrator>(plant, resolved, t0, y0);
+    case Method::Rk4:
+      return std::make_unique<Rk4Integrator>(plant, resolved, t0, y0);
     case Method::Auto:
       break;
   }

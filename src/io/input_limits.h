@@ -12,6 +12,10 @@ namespace hic::io {
 // far beyond any useful decimation and keeps the value an int.
 inline constexpr std::int64_t kMaxOutputEvery = 1'000'000;
 
+// solver.substeps: rk4 steps per controller interval (4 right-hand sides each); 10,000 at
+// 1 kHz is a 0.1 us step, finer than double-precision time resolves over long runs.
+inline constexpr std::int64_t kMaxSubsteps = 10'000;
+
 // noise.components: sines in a noise multisine; each costs a sin() per sample and 24 bytes.
 inline constexpr std::int64_t kMaxNoiseComponents = 10'000;
 

@@ -149,7 +149,7 @@ void read_settings(const JsonObject& top, Scenario& scenario) {
   }
   if (top.has("solver")) {
     const JsonObject s(reader, top.require("solver"), top.pointer("solver"),
-                       {"method", "rtol", "atol", "max_step"}, "the solver");
+                       {"method", "rtol", "atol", "max_step", "substeps"}, "the solver");
     const SolverSpec defaults;
     scenario.solver.method = static_cast<SolverSpec::Method>(s.choice_or(
         "method",
@@ -158,6 +158,8 @@ void read_settings(const JsonObject& top, Scenario& scenario) {
     scenario.solver.rtol = s.number_or("rtol", defaults.rtol, NumberRule::Positive);
     scenario.solver.atol = s.number_or("atol", defaults.atol, NumberRule::Positive);
     scenario.solver.max_step = s.number_or("max_step", defaults.max_step, NumberRule::NonNegative);
+    scenario.solver.substeps =
+        static_cast<int>(s.integer_or("substeps", defaults.substeps, 1, kMaxSubsteps));
   }
   if (top.has("output")) {
     const JsonObject o(reader, top.require("output"), top.pointer("output"), {"every"},

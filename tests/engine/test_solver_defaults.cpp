@@ -21,6 +21,7 @@ TEST(SolverDefaults, SchemaStatesTheStructDefaults) {
   EXPECT_EQ(p.at("rtol").at("default").get<double>(), defaults.rtol);
   EXPECT_EQ(p.at("atol").at("default").get<double>(), defaults.atol);
   EXPECT_EQ(p.at("max_step").at("default").get<double>(), defaults.max_step);
+  EXPECT_EQ(p.at("substeps").at("default").get<int>(), defaults.substeps);
   EXPECT_EQ(p.at("method").at("default").get<std::string>(),
             scenario::kSolverMethodNames[static_cast<int>(defaults.method)]);
 }

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# cpack -G DEB, then: the control file (name, version, runtime Depends: the libsundials-*
-# runtime libraries and no -dev package, each an existing Debian package), the file list,
+# cpack -G DEB, then: the control file (name, version, runtime Depends: the shared runtime
+# libraries (muparser, urdfdom, KDL; SUNDIALS is linked statically, so none of its packages)
+# and no -dev package, each an existing Debian package), the file list,
 # and the package unpacked into a throwaway root (dpkg -x) runs a scenario from another
 # directory, with the binary and with the Python module.
 # Usage: test_deb.sh BUILD_DIR VERSION [PYTHON PY_SITE_DIR]
@@ -25,9 +26,10 @@ cat "$WORK/info"
 [ "$(dpkg-deb -f "$deb" Package)" = hic-sim ] || fail "Package is not hic-sim"
 [ "$(dpkg-deb -f "$deb" Version)" = "$VERSION" ] || fail "Version is not $VERSION"
 depends=$(dpkg-deb -f "$deb" Depends)
-for lib in libsundials-cvode libmuparser libstdc++6; do
+for lib in libmuparser liborocos-kdl libstdc++6; do
   echo "$depends" | grep -q "$lib" || fail "Depends lacks $lib: $depends"
 done
+echo "$depends" | grep -q "libsundials" && fail "Depends names SUNDIALS, linked statically: $depends"
 if [ -n "$PY" ]; then
   echo "$depends" | grep -q "python3-numpy" || fail "Depends lacks python3-numpy: $depends"
 fi

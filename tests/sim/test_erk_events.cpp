@@ -1,6 +1,7 @@
-// Contact events located by the one-step schemes: the instant the tool reaches the surface
-// against the closed form (as tests/sim/test_contact_events.cpp does for CVODE), and the many
-// contacts of an oscillating wrist found in the same order and at the same instants as CVODE.
+// Contact events located by the one-step schemes (erk, erk_arkode, rk4 at its 10 substeps):
+// the instant the tool reaches the surface against the closed form (as
+// tests/sim/test_contact_events.cpp does for CVODE), and the many contacts of an oscillating
+// wrist found in the same order and at the same instants as CVODE.
 #include <cmath>
 #include <string>
 
@@ -43,7 +44,7 @@ TEST_P(OneStepEvents, ManyContactsAtCvodesInstants) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Schemes, OneStepEvents, ::testing::Values("erk", "erk_arkode"));
+INSTANTIATE_TEST_SUITE_P(Schemes, OneStepEvents, ::testing::Values("erk", "erk_arkode", "rk4"));
 
 }  // namespace
 }  // namespace hic::sim::test

@@ -2,7 +2,8 @@
 //   m x'' + c x' + k x = u     (u held constant from t = 0, x(0) = x'(0) = 0)
 // with a tolerance sweep: the error at rtol must fall with rtol (Adams, BDF, ARKODE ERK,
 // Dormand-Prince), the exact ZOH must be exact to round-off whatever the tolerance, and the
-// Dormand-Prince and ARKODE steppers must show order 5 when the step is halved.
+// Dormand-Prince and ARKODE steppers must show order 5 when the step is halved, the fixed-step
+// RK4 order 4.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,6 +16,7 @@
 #include "engine/dopri5_integrator.h"
 #include "engine/exact_zoh_integrator.h"
 #include "engine/integrator_factory.h"
+#include "engine/rk4_integrator.h"
 
 namespace hic::sim::test {
 namespace {
@@ -161,6 +163,35 @@ TEST(Order, ArkodeDormandPrinceIsFifthOrder) {
     return std::make_unique<ArkodeIntegrator>(plant, scenario::SolverSpec{}, 0.0, y0, options);
   });
   EXPECT_NEAR(p, 5.0, 0.3);
+}
+
+std::unique_ptr<Integrator> rk4(SpringMassDamper& plant, int substeps) {
+  scenario::SolverSpec spec;
+  spec.method = Method::Rk4;
+  spec.substeps = substeps;
+  const double y0[2] = {0.0, 0.0};
+  return make_integrator(plant, spec, 0.0, y0);
+}
+
+// The stops are 0.2 s apart, so N substeps are steps of 0.2 / N s: 5 and 10 give h and h/2.
+TEST(Order, Rk4IsFourthOrder) {
+  const double p = observed_order([](SpringMassDamper& plant, double h) {
+    return rk4(plant, static_cast<int>(std::lround(0.2 / h)));
+  });
+  EXPECT_NEAR(p, 4.0, 0.3);
+}
+
+// Through the sample loop's calls (sample() every 1 ms): doubling the substeps divides the
+// error by 2^4 (w_n h = 0.01, 0.005: far above round-off).
+TEST(Order, Rk4SubstepsPerSampleGiveFourthOrder) {
+  SpringMassDamper plant;
+  auto one = rk4(plant, 1);
+  auto two = rk4(plant, 2);
+  EXPECT_STREQ(one->method(), "rk4");
+  const double e1 = max_error(*one), e2 = max_error(*two);
+  EXPECT_NEAR(std::log2(e1 / e2), 4.0, 0.3) << e1 << " " << e2;
+  EXPECT_EQ(one->stats().steps, 1000);
+  EXPECT_EQ(two->stats().rhs_evaluations, 4 * 2000);
 }
 
 }  // namespace
