@@ -89,7 +89,9 @@ def test_a_handler_that_does_not_raise_lets_the_run_finish(scenario_path):
     try:
         start = time.perf_counter()
         interrupt_after(0.05, signal.SIGUSR1)
-        r = hicsim.run(long_scenario(scenario_path, 600.0), every=1000)  # 6e5 samples
+        # 6e6 samples: about a second on a quiet machine (Fig. 5 runs at ~10^4 x real time),
+        # so the signal at 0.05 s surely comes while it runs.
+        r = hicsim.run(long_scenario(scenario_path, 6000.0), every=1000, allow_long=True)
         end = time.perf_counter()
     finally:
         signal.signal(signal.SIGUSR1, previous)

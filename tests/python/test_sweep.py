@@ -67,7 +67,12 @@ def test_progress_reaches_the_total(capsys):
 
 def test_ctrl_c_stops_a_sweep_and_out_resumes_it(tmp_path):
     spec = json.loads((SOURCE_DIR / "bench" / "sweep" / "fig5_1k.json").read_text())
-    spec["scenario"] = str(SCENARIOS / "fig5_resistive_position.json")
+    # Fig. 5 ten times longer (30 s): 1000 variants then take seconds, not the fraction of a
+    # second a quiet machine needs for the 3 s scenario, so the signal comes mid-sweep.
+    scenario = json.loads((SCENARIOS / "fig5_resistive_position.json").read_text())
+    scenario["duration"] = 30.0
+    (tmp_path / "fig5_long.json").write_text(json.dumps(scenario))
+    spec["scenario"] = str(tmp_path / "fig5_long.json")
     out = tmp_path / "out"
     sent = []
 
@@ -75,7 +80,7 @@ def test_ctrl_c_stops_a_sweep_and_out_resumes_it(tmp_path):
         sent.append(time.perf_counter())
         os.kill(os.getpid(), signal.SIGINT)
 
-    threading.Timer(0.5, send).start()
+    threading.Timer(0.3, send).start()
     with pytest.raises(KeyboardInterrupt) as caught:
         hicsim.sweep(spec, jobs=2, progress=False, out=out)
     latency = time.perf_counter() - sent[0]

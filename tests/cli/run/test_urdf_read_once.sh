@@ -11,7 +11,8 @@ if ! command -v strace >/dev/null || ! strace -f -o /dev/null true 2>/dev/null; 
 fi
 
 # count_opens SCENARIO URDF: sets $opens, the number of successful open(at) calls of URDF
-# during a short run (0.05 s: it ends completed or waiting on a guard, exit 0 or 1).
+# during a short run (0.05 s: it ends completed, failed, or with the end time reached while a
+# guard waits: exit 0, 1 or 4, docs/reliability.md).
 count_opens() {
   local name
   name=$(basename "$1" .json)
@@ -26,7 +27,7 @@ PYTHON
   strace -f -qq -e trace=open,openat -o "$name.strace" "$HIC_SIM" run "$name.json" --no-trace \
     >"$name.out" 2>"$name.err"
   local rc=$?
-  [ "$rc" -le 1 ] || fail "run $name exited $rc: $(cat "$name.err")"
+  [ "$rc" -le 1 ] || [ "$rc" = 4 ] || fail "run $name exited $rc: $(cat "$name.err")"
   opens=$(grep -F "$2" "$name.strace" | grep -vc ENOENT)
 }
 
