@@ -38,8 +38,8 @@ TEST(DiffReportFormat, JsonCarriesTheVerdictColumnsAndFirstFailure) {
   const nlohmann::ordered_json j = diff_report_json(differing_report());
   EXPECT_EQ(j["same"], false);
   EXPECT_EQ(j["expected"]["file"], "e.csv");
-  EXPECT_EQ(j["missing_columns"], nlohmann::json::array({"c"}));
-  EXPECT_EQ(j["extra_columns"], nlohmann::json::array({"d"}));
+  EXPECT_EQ(j["missing_columns"], nlohmann::ordered_json::array({"c"}));
+  EXPECT_EQ(j["extra_columns"], nlohmann::ordered_json::array({"d"}));
   ASSERT_EQ(j["columns"].size(), 4u);
   const auto& b = j["columns"][3];
   EXPECT_EQ(b["name"], "b");
