@@ -73,7 +73,7 @@ TEST(Guards, AfterSettledAllAnyFireAtTheirSamples) {
 }
 
 TEST(Guards, ExpressionFiresAtTheFirstSampleWhereItHolds) {
-  const json stages = {stage("press", 10.0, {{{"when", "F1 > 5"}, {"to", "end"}}})};
+  const json stages = json::array({stage("press", 10.0, {{{"when", "F1 > 5"}, {"to", "end"}}})});
   const SimRun r = run_json(guard_scenario(stages, 1.0));
   ASSERT_TRUE(r.summary.outcome.ok()) << r.summary.outcome.message;
   const std::size_t k = r.trace->rows() - 1;
