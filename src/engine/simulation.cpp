@@ -228,8 +228,8 @@ struct Loop {
       f.force_error = f.F - f.Fm;
       summary.axes.push_back(f);
     }
-    // Not for an interrupted run: they take a pass over every sample's history (tens of ms per
-    // million samples), and a stop must be prompt; the entry cut short has no step end anyway.
+    // Not for an interrupted run: the visit cut short has no step end, so its step measures
+    // would describe a response that had not finished (docs/metrics.md).
     if (!state.joint && summary.outcome.status != Outcome::Status::Interrupted) {
       summary.stage_metrics = metrics.results();
     }
