@@ -6,7 +6,7 @@ target_sources(hic_control PRIVATE
   computed_torque_controller.cpp
   discrete_filter.cpp
   joint_bounds.cpp
-  joint_controller.cpp
+  joint_law.cpp
   joint_tracking.cpp
   reaching_condition.cpp
   reference_model.cpp

@@ -6,7 +6,7 @@ namespace hic::sim {
 
 ComputedTorqueController::ComputedTorqueController(const scenario::Scenario& s,
                                                    expr::SymbolTable& symbols,
-                                                   const Eigen::Vector2d& q0)
+                                                   const Eigen::VectorXd& q0)
     : tracker_(s, symbols, q0) {
   const auto& m = std::get<scenario::ArmPlant>(s.plant).controller_model;
   model_ = {m.I1, m.m2, m.g};
@@ -17,17 +17,19 @@ ComputedTorqueController::ComputedTorqueController(const scenario::Scenario& s,
   }
 }
 
-Eigen::Vector2d ComputedTorqueController::torque(double t, const Eigen::Vector2d& q,
-                                                 const Eigen::Vector2d& qd,
-                                                 const Eigen::Vector2d& F) {
+// The arm model's terms are of its two joints (model/revolute_prismatic_arm.h).
+const Eigen::VectorXd& ComputedTorqueController::torque(double t, const Eigen::VectorXd& q,
+                                                        const Eigen::VectorXd& qd,
+                                                        const Eigen::VectorXd& F) {
   const JointReference& ref = tracker_.sample(t, q, qd);
   const Eigen::Vector2d a = ref.qrdd + Kd_.cwiseProduct(ref.ed) + Kp_.cwiseProduct(ref.e);
+  const Eigen::Vector2d q2 = q, qd2 = qd, F2 = F;
   // u = M^ a + C^ + G^ + J^T F
-  const Eigen::Vector2d u = model::mass_matrix(model_, q) * a + model::bias(model_, q, qd) +
-                            model::jacobian(q).transpose() * F;
-  tracker_.record(u);
+  u_ = model::mass_matrix(model_, q2) * a + model::bias(model_, q2, qd2) +
+       model::jacobian(q2).transpose() * F2;
+  tracker_.record(u_);
   tracker_.advance();
-  return u;
+  return u_;
 }
 
 std::vector<std::string> ComputedTorqueController::columns() const {

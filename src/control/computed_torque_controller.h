@@ -9,14 +9,15 @@
 
 namespace hic::sim {
 
-class ComputedTorqueController final : public JointController {
+class ComputedTorqueController final : public JointLaw {
  public:
   ComputedTorqueController(const scenario::Scenario& scenario, expr::SymbolTable& symbols,
-                           const Eigen::Vector2d& q0);
+                           const Eigen::VectorXd& q0);
 
-  Eigen::Vector2d torque(double t, const Eigen::Vector2d& q, const Eigen::Vector2d& qd,
-                         const Eigen::Vector2d& F) override;
+  const Eigen::VectorXd& torque(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                const Eigen::VectorXd& F) override;
   const JointReference& reference() const override { return tracker_.reference(); }
+  std::string kind() const override { return "computed_torque"; }
   std::vector<std::string> columns() const override;
   void values(double* out) const override;
   std::vector<JointSummary> summary(double simulated_time) const override {
@@ -25,6 +26,7 @@ class ComputedTorqueController final : public JointController {
 
  private:
   JointTracker tracker_;
+  Eigen::VectorXd u_ = Eigen::VectorXd::Zero(2);  // N m, N: the torque of the last sample
   model::ArmParameters model_;
   Eigen::Vector2d Kp_, Kd_;  // 1/s^2, 1/s
 };

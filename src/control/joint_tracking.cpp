@@ -15,19 +15,31 @@ int sign(double x) {
 }  // namespace
 
 JointTracker::JointTracker(const scenario::Scenario& s, expr::SymbolTable& symbols,
-                           const Eigen::Vector2d& q0)
-    : T_(1.0 / s.controller.sample_rate) {
-  for (std::size_t i = 0; i < 2; ++i) {
+                           const Eigen::VectorXd& q0)
+    : T_(1.0 / s.controller.sample_rate),
+      ref_(q0.size()),
+      sum_e2_(Eigen::VectorXd::Zero(q0.size())),
+      max_e_(sum_e2_),
+      u_prev_(sum_e2_),
+      total_variation_(sum_e2_),
+      sign_changes_(static_cast<std::size_t>(q0.size()), 0),
+      s_first_(static_cast<std::size_t>(q0.size()), 0.0),
+      s_prev_(s_first_),
+      reached_(static_cast<std::size_t>(q0.size()), false),
+      reaching_time_(s_first_),
+      max_s_after_(sum_e2_),
+      band_max_(sum_e2_) {
+  for (std::size_t i = 0; i < static_cast<std::size_t>(q0.size()); ++i) {
     const scenario::JointTrackingSpec& j = s.controller.joints.at(i);
     const double qr0 = j.initial_position.value_or(q0[static_cast<Eigen::Index>(i)]);
     models_.emplace_back(j.Ar1, j.Ar2, j.Br2, T_, qr0, j.initial_velocity);
-    r_[i] = expr::make_signal(j.r, expr::Clock::Absolute, symbols, s.seed);
+    r_.push_back(expr::make_signal(j.r, expr::Clock::Absolute, symbols, s.seed));
   }
 }
 
-const JointReference& JointTracker::sample(double t, const Eigen::Vector2d& q,
-                                           const Eigen::Vector2d& qd) {
-  for (int i = 0; i < 2; ++i) {
+const JointReference& JointTracker::sample(double t, const Eigen::VectorXd& q,
+                                           const Eigen::VectorXd& qd) {
+  for (int i = 0; i < joints(); ++i) {
     const ReferenceModel& m = models_[static_cast<std::size_t>(i)];
     ref_.r[i] = r_[static_cast<std::size_t>(i)]->at(t, t).value;
     ref_.qr[i] = m.position();
@@ -40,10 +52,10 @@ const JointReference& JointTracker::sample(double t, const Eigen::Vector2d& q,
 }
 
 void JointTracker::advance() {
-  for (int i = 0; i < 2; ++i) models_[static_cast<std::size_t>(i)].step(ref_.r[i]);
+  for (int i = 0; i < joints(); ++i) models_[static_cast<std::size_t>(i)].step(ref_.r[i]);
 }
 
-void JointTracker::record(const Eigen::Vector2d& u) {
+void JointTracker::record(const Eigen::VectorXd& u) {
   sum_e2_ += ref_.e.cwiseAbs2();
   max_e_ = max_e_.cwiseMax(ref_.e.cwiseAbs());
   if (samples_ > 0) total_variation_ += (u - u_prev_).cwiseAbs();
@@ -51,11 +63,11 @@ void JointTracker::record(const Eigen::Vector2d& u) {
   ++samples_;
 }
 
-void JointTracker::record_switching(const Eigen::Vector2d& s, const Eigen::Vector2d& band,
-                                    const Eigen::Vector2d& phi) {
+void JointTracker::record_switching(const Eigen::VectorXd& s, const Eigen::VectorXd& band,
+                                    const Eigen::VectorXd& phi) {
   switching_ = true;
   const double t = static_cast<double>(switch_samples_) * T_;
-  for (std::size_t i = 0; i < 2; ++i) {
+  for (std::size_t i = 0; i < reached_.size(); ++i) {
     const auto k = static_cast<Eigen::Index>(i);
     if (switch_samples_ == 0) s_first_[i] = s[k];
     if (switch_samples_ > 0 && sign(s[k]) != sign(s_prev_[i])) ++sign_changes_[i];
@@ -75,9 +87,9 @@ void JointTracker::record_switching(const Eigen::Vector2d& s, const Eigen::Vecto
 }
 
 std::vector<JointSummary> JointTracker::summary(double simulated_time) const {
-  std::vector<JointSummary> out(2);
+  std::vector<JointSummary> out(models_.size());
   const double n = static_cast<double>(std::max(samples_, 1L));
-  for (std::size_t i = 0; i < 2; ++i) {
+  for (std::size_t i = 0; i < out.size(); ++i) {
     const auto k = static_cast<Eigen::Index>(i);
     JointSummary& j = out[i];
     j.rms_error = std::sqrt(sum_e2_[k] / n);

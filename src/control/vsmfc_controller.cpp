@@ -26,7 +26,7 @@ std::string outside(const std::string& name, double x, double lo, double hi) {
 }  // namespace
 
 VsmfcController::VsmfcController(const scenario::Scenario& s, expr::SymbolTable& symbols,
-                                 const Eigen::Vector2d& q0)
+                                 const Eigen::VectorXd& q0)
     : tracker_(s, symbols, q0),
       bounds_(bounds_of(s.controller)),
       design_(design_reaching(bounds_, s.file)) {
@@ -40,8 +40,10 @@ VsmfcController::VsmfcController(const scenario::Scenario& s, expr::SymbolTable&
   }
 }
 
-Eigen::Vector2d VsmfcController::torque(double t, const Eigen::Vector2d& q,
-                                        const Eigen::Vector2d& qd, const Eigen::Vector2d& F) {
+// The bounds and the reaching design are of the arm's two joints (docs/vsmfc.md).
+const Eigen::VectorXd& VsmfcController::torque(double t, const Eigen::VectorXd& q,
+                                               const Eigen::VectorXd& qd,
+                                               const Eigen::VectorXd& F) {
   const JointReference& ref = tracker_.sample(t, q, qd);
   s_ = c_.cwiseProduct(ref.e) + ref.ed;  // s = G e, G = [C I]   (6)
   const Eigen::Vector2d w = ref.qrdd + c_.cwiseProduct(ref.ed);
@@ -54,12 +56,12 @@ Eigen::Vector2d VsmfcController::torque(double t, const Eigen::Vector2d& q,
   }
   u_eq_ = law.u_eq;
   k_ = law.k;
-  const Eigen::Vector2d u = law.u_eq + law.k.cwiseProduct(sigma);  // u_i^+ / u_i^-  (4)
-  tracker_.record(u);
+  u_ = law.u_eq + law.k.cwiseProduct(sigma);  // u_i^+ / u_i^-  (4)
+  tracker_.record(u_);
   tracker_.record_switching(s_, band, phi_);
   monitor(t, q, qd, F);
   tracker_.advance();
-  return u;
+  return u_;
 }
 
 // The plant of (1) for the arm: J = M, G g = -gravity, F = -(C) - J_arm^T F_wrist.

@@ -18,6 +18,9 @@ target_sources(hic_engine PRIVATE
   outcome.cpp
   simulation.cpp
   compile.cpp
+  controller.cpp
+  hic_controller.cpp
+  joint_space_controller.cpp
   run_data.cpp
   stage_metrics.cpp
   stage_machine.cpp

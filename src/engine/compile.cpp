@@ -7,7 +7,7 @@
 namespace hic::engine {
 namespace {
 
-// The realised laws, and one plant (with a joint-space controller on it) built to check its
+// The realised laws, and one plant (with a joint-space law on it) built to check its
 // sources and the controller's design and to name their columns; the stage machine's
 // commands and guards are checked by the Simulation that builds the first Data.
 void compile_runs(Model& model) {
@@ -24,7 +24,7 @@ void compile_runs(Model& model) {
   }
   for (const auto& extra : model.plant.extra_columns) model.trace_columns.push_back(extra);
   if (!s.controller.joint_space()) return;
-  for (auto& name : make_joint_controller_on(*plant, s, symbols)->columns()) {
+  for (auto& name : make_joint_law_on(*plant, s, symbols)->columns()) {
     model.trace_columns.push_back(std::move(name));
   }
 }

@@ -28,24 +28,7 @@ Data::Data(const Model& model) {
   plant = sim::make_plant(s, model.plant, symbols);
   machine = std::make_unique<sim::StageMachine>(s, model.laws, symbols);
   plant_symbols.resize(slots.size() - static_cast<std::size_t>(kAxisSymbols * plant->axes()));
-  if (!s.controller.joint_space()) return;
-  joint = make_joint_controller_on(*plant, s, symbols);
-  joint_plant = plant->joint_actuated();
-}
-
-std::unique_ptr<sim::JointController> make_joint_controller_on(sim::ControlledPlant& plant,
-                                                               const scenario::Scenario& s,
-                                                               expr::SymbolTable& symbols) {
-  sim::JointActuated* joints = plant.joint_actuated();
-  if (!joints || joints->joints() != 2) {
-    throw InputError("a joint-space controller needs a two-joint arm plant",
-                     {s.file, s.controller.pointer, std::nullopt});
-  }
-  std::vector<double> y0(static_cast<std::size_t>(plant.state_size()));
-  plant.initial_state(y0.data());
-  Eigen::Vector2d q0, qd0;
-  joints->joint_state(y0.data(), q0.data(), qd0.data());
-  return sim::make_joint_controller(s, symbols, q0);
+  controller = make_controller(model, *plant, *machine, symbols);
 }
 
 void Data::publish(double t, const sim::Sensors& m, const sim::AxisCommandValues* c,

@@ -1,19 +1,18 @@
 #pragma once
 // The per-run state of a compiled model (engine/model.h; MuJoCo's mjData): the symbol table
 // the expressions read, the plant (held actuation, contact mode), the stage machine (current
-// stage, latches, filter states) and a joint-space controller's reference model. Built from
+// stage, latches, filter states) and the controller (a joint-space law's reference model). Built from
 // the Model for each run: no file is read and nothing is solved that the Model fixed.
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "common/error.h"
-#include "control/joint_controller.h"
+#include "engine/controller.h"
 #include "engine/model.h"
 #include "engine/stage_machine.h"
 #include "expr/symbol_table.h"
 #include "plants/controlled_plant.h"
-#include "plants/joint_actuated.h"
 
 namespace hic::engine {
 
@@ -21,10 +20,8 @@ struct Data {
   expr::SymbolTable symbols;
   std::unique_ptr<sim::ControlledPlant> plant;
   std::unique_ptr<sim::StageMachine> machine;
-  // Joint-space controllers (VSMFC, computed torque) replace the HIC laws on a plant that
-  // takes joint torques.
-  std::unique_ptr<sim::JointController> joint;
-  sim::JointActuated* joint_plant = nullptr;
+  // The HIC laws of the stages, or a joint-space law (VSMFC, computed torque).
+  std::unique_ptr<Controller> controller;
 
   // Slots of the measured names, per axis: x v F xm vm Fm; then the plant's own (q1 q2).
   std::vector<double*> slots;
@@ -38,12 +35,6 @@ struct Data {
   void publish(double t, const sim::Sensors& m, const sim::AxisCommandValues* c, const double* y);
 
 };
-
-// The joint-space controller of `s` on `plant`, started at the plant's initial joint position;
-// InputError when the plant takes no two-joint torques.
-std::unique_ptr<sim::JointController> make_joint_controller_on(sim::ControlledPlant& plant,
-                                                               const scenario::Scenario& s,
-                                                               expr::SymbolTable& symbols);
 
 // Names bound in a symbol table: t, ts, the parameters, the measured signals and every latch.
 void define_symbols(const scenario::Scenario& s, expr::SymbolTable& symbols);

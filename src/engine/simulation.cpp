@@ -7,12 +7,10 @@
 
 #include "common/error.h"
 #include "common/interrupt.h"
-#include "control/joint_controller.h"
 #include "engine/integrator_factory.h"
 #include "engine/stage_machine.h"
 #include "expr/symbol_table.h"
 #include "engine/run_data.h"
-#include "plants/joint_actuated.h"
 
 namespace hic::sim {
 namespace {
@@ -44,7 +42,6 @@ Simulation::~Simulation() = default;
 namespace {
 
 struct Loop {
-  const scenario::Scenario& scenario;
   engine::Data& state;
   ControlledPlant& plant;
   StageMachine& machine;
@@ -61,8 +58,6 @@ struct Loop {
   std::size_t plant_extras = plant.extra_columns().size();
   std::vector<double> breakpoints{};
   std::size_t next_break = 0;
-  StageMetricsAccumulator metrics{n};
-  std::vector<AxisSample> metric_samples = std::vector<AxisSample>(n);
 
   bool diverged(double t, const double* y) {
     const double bound = plant.divergence_bound();
@@ -79,35 +74,9 @@ struct Loop {
     return false;
   }
 
-  // A joint-space controller holds its torque; its reference, mapped into task space by the
-  // plant, fills the x/v/a command columns and the guards' xm, vm.
-  void control_joints(double t, const double* y) {
-    Eigen::Vector2d q, qd;
-    state.joint_plant->joint_state(y, q.data(), qd.data());
-    const Eigen::Vector2d F(sensors.F[0], sensors.F[1]);
-    const Eigen::Vector2d tau = state.joint->torque(t, q, qd, F);
-    state.joint_plant->hold_joint_torque(tau.data());
-    const JointReference& r = state.joint->reference();
-    double x[2], v[2], acc[2];
-    state.joint_plant->task_motion(r.qr.data(), r.qrd.data(), r.qrdd.data(), x, v, acc);
-    for (int i = 0; i < 2; ++i) {
-      commands[i] = {x[i], v[i], acc[i], std::numeric_limits<double>::quiet_NaN()};
-      a[i] = acc[i];
-    }
-  }
-
   void control(double t, const double* y) {
-    if (state.joint) {
-      control_joints(t, y);
-      return;
-    }
-    machine.commands(t, commands.data());
-    for (int i = 0; i < n; ++i) {
-      const AxisInputs in{sensors.x[i],   sensors.v[i],   sensors.F[i],  commands[i].xm,
-                          commands[i].vm, commands[i].am, commands[i].Fm};
-      a[i] = machine.law(i).acceleration(in);
-    }
-    plant.actuate(t, y, a.data(), sensors);
+    state.controller->control(t, summary.stages.size() - 1, y, sensors, commands.data(),
+                              a.data());
   }
 
   void write_row(double t, const double* y) {
@@ -123,7 +92,7 @@ struct Loop {
       *out++ = commands[i].Fm;
     }
     plant.extra_values(t, y, out);
-    if (state.joint) state.joint->values(out + plant_extras);
+    state.controller->values(out + plant_extras);
     sink->row(t, machine.stage_name(), row.data());
   }
 
@@ -149,14 +118,6 @@ struct Loop {
     }
   }
 
-  void record_metrics(double t) {
-    for (int i = 0; i < n; ++i) {
-      metric_samples[i] = {machine.mode(i), sensors.x[i], commands[i].xm, sensors.v[i],
-                           commands[i].vm,  sensors.F[i], commands[i].Fm};
-    }
-    metrics.sample(t, summary.stages.size() - 1, machine.stage_name(), metric_samples.data());
-  }
-
   // One controller sample at t = k T: measure, step the stage machine, control, write.
   // Returns false when the run ends here (summary.outcome says why).
   bool sample(long k, double t, long last) {
@@ -175,7 +136,6 @@ struct Loop {
       }
     }
     control(t, y);
-    if (!state.joint) record_metrics(t);
     const bool stop = event == StageMachine::Event::Ended ||
                       event == StageMachine::Event::TimedOut || k == last;
     if (k % every == 0 || stop) write_row(t, y);
@@ -208,36 +168,9 @@ struct Loop {
     summary.samples = k + 1;
     summary.simulated_time = static_cast<double>(k) * T;
     summary.solver = solver.stats();
-    if (state.joint) {
-      summary.controller = scenario.controller.kind == scenario::ControllerSpec::Kind::Vsmfc
-                               ? "vsmfc"
-                               : "computed_torque";
-      summary.joints = state.joint->summary(summary.simulated_time);
-    }
-    for (int i = 0; i < n && !state.joint; ++i) {
-      AxisFinal f;
-      f.mode = machine.mode(i) == ControlMode::Position ? "position" : "force";
-      f.x = sensors.x[i];
-      f.v = sensors.v[i];
-      f.F = sensors.F[i];
-      f.xm = commands[i].xm;
-      f.vm = commands[i].vm;
-      f.Fm = commands[i].Fm;
-      f.velocity_error = f.v - f.vm;
-      f.position_error = f.x - f.xm;
-      f.force_error = f.F - f.Fm;
-      summary.axes.push_back(f);
-    }
-    // Not for an interrupted run: the visit cut short has no step end, so its step measures
-    // would describe a response that had not finished (docs/metrics.md).
-    if (!state.joint && summary.outcome.status != Outcome::Status::Interrupted) {
-      summary.stage_metrics = metrics.results();
-    }
     summary.plant_values = plant.final_values(solver.state());
     summary.warnings = plant.warnings();
-    if (state.joint) {
-      for (auto& w : state.joint->warnings()) summary.warnings.push_back(std::move(w));
-    }
+    state.controller->finish(sensors, commands.data(), summary);
   }
 };
 
@@ -273,7 +206,7 @@ RunSummary Simulation::run(TraceSink* sink, int every) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     return summary;
   }
-  Loop loop{s, *state, plant, *state->machine, *solver, sink, std::max(every, 1), summary};
+  Loop loop{*state, plant, *state->machine, *solver, sink, std::max(every, 1), summary};
   loop.row.resize(model_->trace_columns.size());
   loop.breakpoints = plant.breakpoints();
   std::sort(loop.breakpoints.begin(), loop.breakpoints.end());

@@ -1,13 +1,12 @@
-#include "control/joint_controller.h"
+#include "control/joint_law.h"
 
 #include "control/computed_torque_controller.h"
 #include "control/vsmfc_controller.h"
 
 namespace hic::sim {
 
-std::unique_ptr<JointController> make_joint_controller(const scenario::Scenario& scenario,
-                                                       expr::SymbolTable& symbols,
-                                                       const Eigen::Vector2d& q0) {
+std::unique_ptr<JointLaw> make_joint_law(const scenario::Scenario& scenario,
+                                         expr::SymbolTable& symbols, const Eigen::VectorXd& q0) {
   if (scenario.controller.kind == scenario::ControllerSpec::Kind::Vsmfc) {
     return std::make_unique<VsmfcController>(scenario, symbols, q0);
   }
