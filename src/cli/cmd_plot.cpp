@@ -52,6 +52,7 @@ std::optional<scenario::SurfaceSpec> surface_of(const PlotCliOptions& cli) {
     Result operator()(const scenario::PortPlant&) const { return std::nullopt; }
     Result operator()(const scenario::ArmPlant& arm) const { return arm.surface; }
     Result operator()(const scenario::SerialChainPlant& chain) const { return chain.surface; }
+    Result operator()(const scenario::ExtensionPlant&) const { return std::nullopt; }
   };
   return std::visit(Surface{}, s.plant);
 }

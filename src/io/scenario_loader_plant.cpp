@@ -9,6 +9,7 @@
 #include "common/error.h"
 #include "common/path_check.h"
 #include "model/urdf_library.h"
+#include "plants/plant_registry.h"
 #include "io/json_document.h"
 #include "io/json_pointer.h"
 #include "io/scenario_loader_parts.h"
@@ -318,6 +319,39 @@ SerialChainPlant read_serial_chain(const JsonObject& object, const Scenario& sce
   return plant;
 }
 
+// An extension plant: its registered kind checks the object; errors are placed in the file.
+ExtensionPlant read_extension_plant(const JsonReader& reader, const nlohmann::json& value,
+                                    const std::string& pointer, std::size_t& axes) {
+  if (!value.contains("kind")) reader.fail(pointer, "missing required key 'kind' in the extension plant");
+  const std::string kind_pointer = json_pointer_append(pointer, "kind");
+  const nlohmann::json& name = value.at("kind");
+  if (!name.is_string()) reader.fail(kind_pointer, "expected the plant kind's name, got " + json_kind(name));
+  const plants::PlantKind* kind = plants::find_plant_kind(name.get<std::string>());
+  if (!kind) {
+    const std::vector<std::string> known = plants::plant_kind_names();
+    std::string list;
+    for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+    reader.fail(kind_pointer, "plant kind '" + name.get<std::string>() +
+                                  "' is not registered in this program (" +
+                                  (known.empty() ? std::string("it registers none")
+                                                 : "it registers " + list) +
+                                  "; docs/engine.md, \"Adding a plant\")");
+  }
+  plants::PlantShape shape;
+  try {
+    shape = kind->check(value, pointer);
+  } catch (const InputError& e) {
+    reader.fail(e.where().pointer, e.message());
+  }
+  if (shape.axes < 1 || shape.joints < 0) {
+    reader.fail(pointer, "plant kind '" + kind->name + "' reported " +
+                             std::to_string(shape.axes) + " axes and " +
+                             std::to_string(shape.joints) + " joints");
+  }
+  axes = static_cast<std::size_t>(shape.axes);
+  return {kind->name, value.dump(), shape.joints, pointer};
+}
+
 }  // namespace
 
 void read_plant(const JsonReader& reader, const nlohmann::json& value, const std::string& pointer,
@@ -325,7 +359,8 @@ void read_plant(const JsonReader& reader, const nlohmann::json& value, const std
   if (!value.is_object()) {
     reader.fail(pointer, "expected the plant (an object with 'type'), got " + json_kind(value));
   }
-  const std::vector<std::string> types = {"port", "revolute_prismatic", "serial_chain"};
+  const std::vector<std::string> types = {"port", "revolute_prismatic", "serial_chain",
+                                          "extension"};
   if (!value.contains("type")) reader.fail(pointer, "missing required key 'type' in the plant");
   const std::size_t type =
       reader.choice(value.at("type"), json_pointer_append(pointer, "type"), types, "plant type");
@@ -342,6 +377,8 @@ void read_plant(const JsonReader& reader, const nlohmann::json& value, const std
         {"type", "arm", "controller_model", "tool", "surface", "torque_limit", "joint_limits"},
         "a revolute_prismatic plant");
     scenario.plant = read_arm(object);
+  } else if (type == 3) {
+    scenario.plant = read_extension_plant(reader, value, pointer, axes);
   } else {
     const JsonObject object(reader, value, pointer,
                             {"type", "urdf", "base", "tip", "task", "gravity", "tool_offset",

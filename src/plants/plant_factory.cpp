@@ -1,6 +1,7 @@
 #include "plants/plant_factory.h"
 
 #include "plants/arm_plant.h"
+#include "plants/plant_registry.h"
 #include "plants/port_plant.h"
 #include "plants/serial_chain_plant.h"
 
@@ -17,9 +18,10 @@ Overloaded(F...) -> Overloaded<F...>;
 }  // namespace
 
 std::string plant_type(const scenario::Plant& plant) {
-  return std::visit(Overloaded{[](const scenario::PortPlant&) { return "port"; },
-                               [](const scenario::ArmPlant&) { return "revolute_prismatic"; },
-                               [](const scenario::SerialChainPlant&) { return "serial_chain"; }},
+  return std::visit(Overloaded{[](const scenario::PortPlant&) -> std::string { return "port"; },
+                               [](const scenario::ArmPlant&) -> std::string { return "revolute_prismatic"; },
+                               [](const scenario::SerialChainPlant&) -> std::string { return "serial_chain"; },
+                               [](const scenario::ExtensionPlant& p) { return p.kind; }},
                     plant);
 }
 
@@ -35,6 +37,9 @@ std::unique_ptr<ControlledPlant> make_plant(const scenario::Scenario& s,
                  },
                  [&](const scenario::SerialChainPlant&) -> std::unique_ptr<ControlledPlant> {
                    return std::make_unique<SerialChainPlant>(s, model);
+                 },
+                 [&](const scenario::ExtensionPlant& p) -> std::unique_ptr<ControlledPlant> {
+                   return plants::plant_kind_of(p).make(s, p, model, symbols);
                  }},
       s.plant);
 }
@@ -55,7 +60,8 @@ plants::PlantModel compile_plant(const scenario::Scenario& s) {
             out.urdf = chain.loaded ? chain.loaded
                                     : model::load_urdf(chain.urdf, chain.base, chain.tip);
             SerialChainPlant::solve_initial(s, out);
-          }},
+          },
+          [&](const scenario::ExtensionPlant& p) { plants::plant_kind_of(p).compile(s, p, out); }},
       s.plant);
   return out;
 }

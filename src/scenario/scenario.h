@@ -276,7 +276,16 @@ struct SerialChainPlant {
   int joints() const { return static_cast<int>(joint_names.size()); }
 };
 
-using Plant = std::variant<PortPlant, ArmPlant, SerialChainPlant>;
+// A plant of a kind registered by the program (plants/plant_registry.h, docs/engine.md): its
+// scenario object, checked by the kind at load time, is kept as JSON text for the kind to read.
+struct ExtensionPlant {
+  std::string kind;  // the registered name
+  std::string json;  // the scenario's "plant" object, serialised
+  int joints = 0;    // from the kind's check: q1..qn for the guards
+  std::string pointer;
+};
+
+using Plant = std::variant<PortPlant, ArmPlant, SerialChainPlant, ExtensionPlant>;
 
 // --- controller and solver -----------------------------------------------------------------
 

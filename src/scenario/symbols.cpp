@@ -14,6 +14,7 @@ std::vector<std::string> measured_symbols(const Scenario& scenario) {
     int operator()(const PortPlant&) const { return 0; }
     int operator()(const ArmPlant&) const { return 2; }
     int operator()(const SerialChainPlant& chain) const { return chain.joints(); }
+    int operator()(const ExtensionPlant& plant) const { return plant.joints; }
   };
   const int joints = std::visit(Joints{}, scenario.plant);
   for (int j = 1; j <= joints; ++j) names.push_back("q" + std::to_string(j));
