@@ -33,7 +33,7 @@ AnalysisReport analyze_scenario(const engine::Model& model, const AnalyzeOptions
     report.sampled_model =
         "none: a joint-space controller has no hybrid impedance ports (see joint-space "
         "analysis)";
-    report.joint_space = analyze_joint_space(s);
+    report.joint_space = analyze_joint_space(model);
     return report;
   }
   const auto ports = scenario_ports(model);

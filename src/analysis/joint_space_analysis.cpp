@@ -7,7 +7,6 @@
 
 #include "common/error.h"
 #include "algebra/polynomial.h"
-#include "control/joint_bounds.h"
 #include "control/reaching_condition.h"
 
 namespace hic::analysis {
@@ -59,7 +58,8 @@ bool JointSpaceAnalysis::ok() const {
   return reaching_ok.value_or(true);
 }
 
-JointSpaceAnalysis analyze_joint_space(const scenario::Scenario& s) {
+JointSpaceAnalysis analyze_joint_space(const engine::Model& model) {
+  const scenario::Scenario& s = model.spec();
   using Kind = scenario::ControllerSpec::Kind;
   const auto& c = s.controller;
   JointSpaceAnalysis out;
@@ -81,8 +81,8 @@ JointSpaceAnalysis analyze_joint_space(const scenario::Scenario& s) {
   }
   if (c.kind == Kind::Vsmfc) {
     try {
-      const auto design = sim::design_reaching(c.bounds ? *c.bounds : sim::derive_bounds(*c.range),
-                                               s.file);
+      // The compiled design; without one, the design again for its refusal's reason.
+      const auto design = model.vsmfc ? model.vsmfc->reaching : sim::design_vsmfc(c, s.file).reaching;
       out.reaching_ok = true;
       out.reaching = "reaching condition s_i ds_i/dt <= -eta_i |s_i| can be met for every plant "
                      "inside the " + std::string(c.bounds ? "given bounds" : "bounds derived from the range") +

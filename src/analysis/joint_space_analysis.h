@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/model.h"
 #include "scenario/scenario.h"
 
 namespace hic::analysis {
@@ -45,6 +46,6 @@ struct JointSpaceAnalysis {
   bool ok() const;
 };
 
-JointSpaceAnalysis analyze_joint_space(const scenario::Scenario& scenario);
+JointSpaceAnalysis analyze_joint_space(const engine::Model& model);
 
 }  // namespace hic::analysis

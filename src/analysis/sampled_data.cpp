@@ -108,7 +108,7 @@ SampledLoop build_sampled_loop(const SampledPort& port) {
   if (zr.order() > 0) F.state.segment(2, zr.order()) = (m_r / m) * zr.C;
   if (l.nu) F.state(n - 1) = env.Me / m;
 
-  // Outer loop (sim/axis_law.cpp): the rest filter sees v_m - v (position) or v (force).
+  // Outer loop (control/axis_law.cpp): the rest filter sees v_m - v (position) or v (force).
   const Signal Eq = position ? unit_input(l, kInputVm) + (-1.0) * V : V;
   Signal Yr = rest.D(0, 0) * Eq;
   if (l.nr > 0) Yr.state.segment(l.np, l.nr) += rest.C;

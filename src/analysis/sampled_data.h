@@ -3,7 +3,7 @@
 // the continuous plant m_r xdd = u - F, F = Ze (v - v_e) - F_e, Ze = Me s + Zr, driven by
 // the actuation u held over each sample (zero-order hold, exact via the matrix exponential);
 // x, v, F sampled at t_k under the held u_{k-1}; the outer loop realised exactly as
-// sim/zrem_realization.h does (M, K0 on position, the discrete `rest` filter); the inner loop
+// design/zrem_realization.h does (M, K0 on position, the discrete `rest` filter); the inner loop
 // u_k = m_r a_k + F_k (eq. 3). The discrete closed loop is xi_{k+1} = Phi xi_k + Gamma w_k with
 // xi = [x, v, Zr states, rest-filter states, u_{k-1} (only when Me != 0)] and commands
 // w = [x_m, v_m, dv_m/dt, F_m].

@@ -4,7 +4,7 @@
 // InputError: something a user gave us is wrong. It carries where (file, JSON pointer,
 // column in an expression) and what rule was broken; the CLI maps it to exit code 2.
 // A simulation outcome (finished, stage timed out, solver failure) is a value, never an
-// exception: see sim/outcome.h.  IoError: the machine refused (disk full, no permission);
+// exception: see engine/outcome.h.  IoError: the machine refused (disk full, no permission);
 // exit code 3.
 #include <optional>
 #include <stdexcept>

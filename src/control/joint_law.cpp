@@ -6,9 +6,10 @@
 namespace hic::sim {
 
 std::unique_ptr<JointLaw> make_joint_law(const scenario::Scenario& scenario,
-                                         expr::SymbolTable& symbols, const Eigen::VectorXd& q0) {
+                                         expr::SymbolTable& symbols, const Eigen::VectorXd& q0,
+                                         const VsmfcDesign* vsmfc) {
   if (scenario.controller.kind == scenario::ControllerSpec::Kind::Vsmfc) {
-    return std::make_unique<VsmfcController>(scenario, symbols, q0);
+    return std::make_unique<VsmfcController>(scenario, symbols, q0, *vsmfc);
   }
   return std::make_unique<ComputedTorqueController>(scenario, symbols, q0);
 }

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "control/joint_summary.h"
+#include "control/reaching_condition.h"
 #include "expr/symbol_table.h"
 #include "scenario/scenario.h"
 
@@ -49,8 +50,9 @@ class JointLaw {
 
 // The law of a joint-space scenario (controller kind Vsmfc or ComputedTorque), with its
 // reference inputs compiled against `symbols`. q0 (rad|m per joint) is the plant's initial
-// joint position. Throws InputError for bounds that cannot satisfy the reaching condition.
+// joint position; `vsmfc` the compiled design of a VSMFC scenario (design_vsmfc).
 std::unique_ptr<JointLaw> make_joint_law(const scenario::Scenario& scenario,
-                                         expr::SymbolTable& symbols, const Eigen::VectorXd& q0);
+                                         expr::SymbolTable& symbols, const Eigen::VectorXd& q0,
+                                         const VsmfcDesign* vsmfc);
 
 }  // namespace hic::sim

@@ -1,5 +1,7 @@
 #include "control/reaching_condition.h"
 
+#include "control/joint_bounds.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -106,6 +108,13 @@ SwitchingLaw switching_law(const ReachingDesign& d, const Eigen::Vector2d& w,
   law.k = d.A_inverse * b;
   law.s_rate = d.P_abs_high * (law.delta + law.k);
   return law;
+}
+
+VsmfcDesign design_vsmfc(const scenario::ControllerSpec& c, const std::string& file) {
+  VsmfcDesign d;
+  d.bounds = c.bounds ? *c.bounds : derive_bounds(*c.range);
+  d.reaching = design_reaching(d.bounds, file);
+  return d;
 }
 
 }  // namespace hic::sim

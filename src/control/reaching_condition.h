@@ -47,6 +47,17 @@ struct SwitchingLaw {
   Eigen::Vector2d s_rate = Eigen::Vector2d::Zero();
 };
 
+// What VSMFC is designed for, fixed for every run of a scenario (engine::Model::vsmfc): the
+// element-wise bounds (given, or derived from the arm's parameter and state ranges by
+// control/joint_bounds.h) and the gain design for them.
+struct VsmfcDesign {
+  scenario::JointBounds bounds;
+  ReachingDesign reaching;
+};
+
+// Throws InputError as design_reaching does (placed in `file`).
+VsmfcDesign design_vsmfc(const scenario::ControllerSpec& controller, const std::string& file);
+
 // The law at one sample from w = qr_dd + C e_d (rad/s^2, m/s^2) and the rates eta.
 SwitchingLaw switching_law(const ReachingDesign& design, const Eigen::Vector2d& w,
                            const Eigen::Vector2d& eta);

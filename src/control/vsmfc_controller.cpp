@@ -5,14 +5,9 @@
 #include <cstdio>
 
 #include "algebra/polynomial.h"
-#include "control/joint_bounds.h"
 
 namespace hic::sim {
 namespace {
-
-scenario::JointBounds bounds_of(const scenario::ControllerSpec& c) {
-  return c.bounds ? *c.bounds : derive_bounds(*c.range);
-}
 
 std::string num(double value) { return format_number(value); }
 
@@ -26,10 +21,8 @@ std::string outside(const std::string& name, double x, double lo, double hi) {
 }  // namespace
 
 VsmfcController::VsmfcController(const scenario::Scenario& s, expr::SymbolTable& symbols,
-                                 const Eigen::VectorXd& q0)
-    : tracker_(s, symbols, q0),
-      bounds_(bounds_of(s.controller)),
-      design_(design_reaching(bounds_, s.file)) {
+                                 const Eigen::VectorXd& q0, const VsmfcDesign& design)
+    : tracker_(s, symbols, q0), bounds_(design.bounds), design_(design.reaching) {
   const auto& arm = std::get<scenario::ArmPlant>(s.plant).plant;
   plant_ = {arm.I1, arm.m2, arm.g};
   for (int i = 0; i < 2; ++i) {

@@ -13,8 +13,9 @@ namespace hic::sim {
 
 class VsmfcController final : public JointLaw {
  public:
+  // `design`: the compiled model's (engine::Model::vsmfc).
   VsmfcController(const scenario::Scenario& scenario, expr::SymbolTable& symbols,
-                  const Eigen::VectorXd& q0);
+                  const Eigen::VectorXd& q0, const VsmfcDesign& design);
 
   const Eigen::VectorXd& torque(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                 const Eigen::VectorXd& F) override;

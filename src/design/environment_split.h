@@ -1,6 +1,6 @@
 #pragma once
 // Ze = Me s + Zr with Zr proper: Me is a mass the port carries, Zr becomes a state-space
-// model of the relative velocity (sim/port_plant.h). Shared by the plant and the
+// model of the relative velocity (plants/port_plant.h). Shared by the plant and the
 // sampled-data analysis, so both model the same environment.
 #include <string>
 

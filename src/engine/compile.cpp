@@ -24,7 +24,10 @@ void compile_runs(Model& model) {
   }
   for (const auto& extra : model.plant.extra_columns) model.trace_columns.push_back(extra);
   if (!s.controller.joint_space()) return;
-  for (auto& name : make_joint_law_on(*plant, s, symbols)->columns()) {
+  if (s.controller.kind == scenario::ControllerSpec::Kind::Vsmfc) {
+    model.vsmfc = sim::design_vsmfc(s.controller, s.file);
+  }
+  for (auto& name : make_joint_law_on(model, *plant, symbols)->columns()) {
     model.trace_columns.push_back(std::move(name));
   }
 }

@@ -6,9 +6,9 @@
 
 namespace hic::engine {
 
-std::unique_ptr<sim::JointLaw> make_joint_law_on(sim::ControlledPlant& plant,
-                                                 const scenario::Scenario& s,
+std::unique_ptr<sim::JointLaw> make_joint_law_on(const Model& model, sim::ControlledPlant& plant,
                                                  expr::SymbolTable& symbols) {
+  const scenario::Scenario& s = model.spec();
   sim::JointActuated* joints = plant.joint_actuated();
   // VSMFC's bounds and the computed torque's model are the revolute-prismatic arm's.
   if (!joints || joints->joints() != 2) {
@@ -19,7 +19,7 @@ std::unique_ptr<sim::JointLaw> make_joint_law_on(sim::ControlledPlant& plant,
   plant.initial_state(y0.data());
   Eigen::VectorXd q0(joints->joints()), qd0(joints->joints());
   joints->joint_state(y0.data(), q0.data(), qd0.data());
-  return sim::make_joint_law(s, symbols, q0);
+  return sim::make_joint_law(s, symbols, q0, model.vsmfc ? &*model.vsmfc : nullptr);
 }
 
 std::unique_ptr<Controller> make_controller(const Model& model, sim::ControlledPlant& plant,
@@ -27,7 +27,7 @@ std::unique_ptr<Controller> make_controller(const Model& model, sim::ControlledP
                                             expr::SymbolTable& symbols) {
   const scenario::Scenario& s = model.spec();
   if (!s.controller.joint_space()) return std::make_unique<HicController>(plant, machine);
-  return std::make_unique<JointSpaceController>(make_joint_law_on(plant, s, symbols),
+  return std::make_unique<JointSpaceController>(make_joint_law_on(model, plant, symbols),
                                                 *plant.joint_actuated(), plant.axes());
 }
 

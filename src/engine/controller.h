@@ -40,8 +40,7 @@ class Controller {
 };
 
 // The joint-space law of a joint-space scenario on `plant`, started at its initial joints.
-std::unique_ptr<sim::JointLaw> make_joint_law_on(sim::ControlledPlant& plant,
-                                                 const scenario::Scenario& s,
+std::unique_ptr<sim::JointLaw> make_joint_law_on(const Model& model, sim::ControlledPlant& plant,
                                                  expr::SymbolTable& symbols);
 
 // The scenario's controller on `plant`: the HIC laws of `machine`'s stages, or the joint-space

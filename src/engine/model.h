@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "common/error.h"
+#include "control/reaching_condition.h"
 #include "engine/stage_machine.h"
 #include "plants/plant_model.h"
 #include "scenario/scenario.h"
@@ -28,8 +29,11 @@ struct Model {
   sim::StageLaws laws;                     // per stage, per axis
   std::vector<std::string> symbols;        // measured names (scenario/symbols.h), per sample
   std::vector<std::string> trace_columns;  // after t and stage (docs/trace-format.md)
+  // A VSMFC scenario's bounds and gain design (docs/vsmfc.md); none for other controllers,
+  // or when the bounds admit no gain (then `refusal` says why).
+  std::optional<sim::VsmfcDesign> vsmfc;
   // Why the scenario cannot be simulated (an unrealisable Zm, a Ze that does not split, a
-  // joint-space controller on a plant without joint torques), or none. The design checks and
+  // joint-space controller on a plant without joint torques, VSMFC bounds that admit no gain), or none. The design checks and
   // the analysis still read such a model; a Simulation refuses it with this error (and itself
   // refuses commands and guards that do not compile, building the first run's Data).
   std::optional<InputError> refusal;

@@ -158,7 +158,7 @@ void read_settings(const JsonObject& top, Scenario& scenario) {
                        {"type", "sample_rate", "zrem_discretization"}, "the controller");
     c.choice_or("type", {"hic"}, 0);
     scenario.controller.kind = ControllerSpec::Kind::Hic;
-    scenario.controller.sample_rate = c.number_or("sample_rate", 1000.0, NumberRule::Positive);
+    scenario.controller.sample_rate = c.number_or("sample_rate", ControllerSpec{}.sample_rate, NumberRule::Positive);
     scenario.controller.zrem = c.choice_or("zrem_discretization", {"tustin", "zoh"}, 0) == 0
                                    ? ControllerSpec::Discretization::Tustin
                                    : ControllerSpec::Discretization::Zoh;

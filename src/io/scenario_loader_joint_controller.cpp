@@ -5,8 +5,6 @@
 #include "io/json_pointer.h"
 #include "io/scenario_loader_parts.h"
 #include "scenario/symbols.h"
-#include "control/joint_bounds.h"
-#include "control/reaching_condition.h"
 
 namespace hic::io::detail {
 
@@ -170,7 +168,7 @@ void read_joint_controller(const JsonReader& reader, const nlohmann::json& value
   ControllerSpec& c = scenario.controller;
   c.kind = vsmfc ? ControllerSpec::Kind::Vsmfc : ControllerSpec::Kind::ComputedTorque;
   c.pointer = pointer;
-  c.sample_rate = o.number_or("sample_rate", 1000.0, NumberRule::Positive);
+  c.sample_rate = o.number_or("sample_rate", ControllerSpec{}.sample_rate, NumberRule::Positive);
   const auto* arm = std::get_if<ArmPlant>(&scenario.plant);
   if (arm == nullptr) {
     reader.fail(json_pointer_append(pointer, "type"),
@@ -200,8 +198,6 @@ void read_joint_controller(const JsonReader& reader, const nlohmann::json& value
   } else {
     c.range = read_range(reader, o.require("range"), o.pointer("range"), arm->controller_model.g);
   }
-  // Refuse now (hic-sim validate) bounds for which no gain satisfies the reaching condition.
-  sim::design_reaching(c.bounds ? *c.bounds : sim::derive_bounds(*c.range), reader.file());
 }
 
 }  // namespace hic::io::detail

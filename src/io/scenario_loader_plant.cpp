@@ -24,7 +24,7 @@ namespace {
 PortPlant read_port(const JsonObject& object, const Scenario& scenario) {
   const JsonReader& reader = object.reader();
   PortPlant plant;
-  plant.robot_mass = object.number_or("robot_mass", 1.0, NumberRule::Positive);
+  plant.robot_mass = object.number_or("robot_mass", PortPlant{}.robot_mass, NumberRule::Positive);
   const auto sources = symbols_for(scenario, nullptr, ExpressionContext::Source, 0);
   const auto& list = reader.array(object.require("environment"), object.pointer("environment"), 1);
   for (std::size_t i = 0; i < list.size(); ++i) {
@@ -54,7 +54,7 @@ ArmModelParameters read_arm_parameters(const JsonReader& reader, const nlohmann:
   ArmModelParameters arm;
   arm.I1 = object.number("I1", NumberRule::Positive);
   arm.m2 = object.number("m2", NumberRule::Positive);
-  arm.g = object.number_or("g", 9.81, NumberRule::NonNegative);
+  arm.g = object.number_or("g", arm.g, NumberRule::NonNegative);
   return arm;
 }
 
@@ -247,7 +247,7 @@ SerialChainPlant read_serial_chain(const JsonObject& object, const Scenario& sce
   read_vector3(reader, object, "gravity", plant.gravity);
   read_vector3(reader, object, "tool_offset", plant.tool_offset);
   plant.controller_mass_scale =
-      object.number_or("controller_mass_scale", 1.0, NumberRule::Positive);
+      object.number_or("controller_mass_scale", plant.controller_mass_scale, NumberRule::Positive);
   if (object.has("payload")) {
     plant.payload = read_payload(reader, object.require("payload"), object.pointer("payload"));
   }
@@ -274,8 +274,8 @@ SerialChainPlant read_serial_chain(const JsonObject& object, const Scenario& sce
   if (object.has("singularity")) {
     const JsonObject g(reader, object.require("singularity"), object.pointer("singularity"),
                        {"manipulability", "max_damping"}, "the singularity guard");
-    plant.manipulability_threshold = g.number_or("manipulability", 1e-3, NumberRule::NonNegative);
-    plant.max_damping = g.number_or("max_damping", 0.05, NumberRule::NonNegative);
+    plant.manipulability_threshold = g.number_or("manipulability", plant.manipulability_threshold, NumberRule::NonNegative);
+    plant.max_damping = g.number_or("max_damping", plant.max_damping, NumberRule::NonNegative);
   }
   plant.tool = read_tool(reader, object.require("tool"), object.pointer("tool"));
   if (object.has("surface")) {

@@ -3,3 +3,4 @@
 hic_add_gtest(NAME test_scenario_files SOURCES test_scenario_files.cpp LIBS hic_io)
 hic_add_gtest(NAME test_scenario_loader SOURCES test_scenario_loader.cpp LIBS hic_io)
 hic_add_gtest(NAME test_input_limits SOURCES test_input_limits.cpp LIBS hic_io)
+hic_add_gtest(NAME test_schema_defaults SOURCES test_schema_defaults.cpp LIBS hic_io)

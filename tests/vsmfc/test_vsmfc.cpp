@@ -145,9 +145,11 @@ nlohmann::json with_bounds(double J11[2], double J22[2], double J12) {
   return j;
 }
 
+// Refused as `hic-sim validate` refuses: by the loader, or by compiling the model (the
+// reaching design of the bounds, engine::Model::vsmfc) that building a simulation does.
 void expect_refused(const nlohmann::json& j, const std::string& pointer, const std::string& why) {
   try {
-    io::parse_scenario(j, "test.json");
+    const sim::Simulation simulation(io::parse_scenario(j, "test.json"));
     ADD_FAILURE() << "accepted; expected: " << why;
   } catch (const InputError& e) {
     EXPECT_EQ(e.where().pointer, pointer) << e.what();
