@@ -24,8 +24,7 @@ std::vector<std::string> used_variables(mu::Parser& parser, std::string_view tex
 }  // namespace
 
 Expression::Expression(std::string_view text, const SymbolTable& symbols)
-    : text_(text), parser_(std::make_unique<mu::Parser>()) {
-  configure(*parser_);
+    : text_(text), parser_(std::make_unique<mu::Parser>(configured_parser())) {
   const std::vector<std::string> names = symbols.names();
   try {
     for (const auto& name : names) parser_->DefineVar(name, symbols.find(name));
@@ -34,9 +33,18 @@ Expression::Expression(std::string_view text, const SymbolTable& symbols)
     throw InputError("cannot use the name '" + error.GetToken() +
                      "' in an expression: " + translate_parse_error(error, "", names).message());
   }
+  // GetUsedVar parses (undefined names allowed) and leaves muparser to parse again on the
+  // next Eval: ask it first, then compile() parses once more and reports any error.
+  std::vector<std::string> used;
+  try {
+    parser_->SetExpr(text_);
+    for (const auto& entry : parser_->GetUsedVar()) used.push_back(entry.first);  // sorted
+  } catch (const mu::ParserError&) {
+    compile(*parser_, text_, names);  // throws the error as every expression reports it
+    used = used_variables(*parser_, text_, names);
+  }
   compile(*parser_, text_, names);
-  used_ = used_variables(*parser_, text_, names);
-  parser_->Eval();  // GetUsedVar resets muparser to re-parse lazily: parse again now
+  used_ = std::move(used);
 }
 
 Expression::Expression(Expression&&) noexcept = default;

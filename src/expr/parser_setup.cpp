@@ -65,12 +65,19 @@ void configure(mu::Parser& parser) {
   parser.DefineFun("step", step1);
 }
 
-const std::vector<std::string>& function_names() {
-  static const std::vector<std::string> names = [] {
+const mu::Parser& configured_parser() {
+  static const mu::Parser prototype = [] {
     mu::Parser parser;
     configure(parser);
+    return parser;
+  }();
+  return prototype;
+}
+
+const std::vector<std::string>& function_names() {
+  static const std::vector<std::string> names = [] {
     std::vector<std::string> out;
-    for (const auto& entry : parser.GetFunDef()) out.push_back(entry.first);
+    for (const auto& entry : configured_parser().GetFunDef()) out.push_back(entry.first);
     return out;  // GetFunDef is a std::map: already sorted
   }();
   return names;

@@ -16,6 +16,11 @@ inline constexpr std::string_view kPiName = "pi";
 // Replaces muparser's default constants (_pi, _e) by `pi` and adds clamp and step.
 void configure(mu::Parser& parser);
 
+// A parser configured as above, to copy: muparser's constructor and configure() define its
+// functions, operators and constants one by one, about twice what a copy costs. Never
+// evaluated, so threads may copy it at once.
+const mu::Parser& configured_parser();
+
 // Every function name of the configured language, sorted.
 const std::vector<std::string>& function_names();
 
