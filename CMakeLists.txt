@@ -24,6 +24,8 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.9 REQUIRED)
 find_package(valijson REQUIRED)
 find_package(muparser REQUIRED)
+# Header-only (fmt::fmt-header-only): Dragonbox for the trace's numbers, no run-time library.
+find_package(fmt 9 REQUIRED)
 # Serial chains from URDF (src/model/urdf_chain.h): urdfdom parses, Orocos KDL does the dynamics.
 # Debian's orocos_kdl config defines no imported target, only orocos_kdl_LIBRARIES.
 find_package(urdfdom REQUIRED)

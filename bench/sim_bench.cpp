@@ -3,7 +3,9 @@
 // scenarios, the peg-in-the-hole task and the PUMA press (bench/puma_table_press.json), per
 // integration method (solver.method replaced;
 // "scenario" is the file's own choice), with no trace and with the trace written to a
-// temporary CSV file through io::TraceWriter (as `hic-sim run -o FILE` does).
+// temporary CSV file through io::TraceWriter (as `hic-sim run -o FILE` does); and the trace
+// writer alone ("trace_rows/NAME": the run's rows, recorded once, written to /dev/null;
+// "per_row" is CPU time per row).
 //   build/bench/hic_bench --benchmark_filter='fig5/auto'
 #include <benchmark/benchmark.h>
 
@@ -30,6 +32,38 @@ class WriterSink final : public hic::sim::TraceSink {
  private:
   hic::io::TraceWriter& writer_;
 };
+
+// Keeps every row of a run, to replay it into a writer.
+class RecordingSink final : public hic::sim::TraceSink {
+ public:
+  void row(double t, std::string_view stage, const double* values) override {
+    times.push_back(t);
+    stages.emplace_back(stage);
+    this->values.insert(this->values.end(), values, values + columns);
+  }
+  std::size_t columns = 0;
+  std::vector<double> times, values;
+  std::vector<std::string> stages;
+};
+
+void write_rows(benchmark::State& state, const std::string& file) {
+  const hic::scenario::Scenario s = hic::io::load_scenario(std::string(HIC_SOURCE_DIR) + "/" + file);
+  hic::sim::Simulation simulation(s);
+  RecordingSink rows;
+  rows.columns = simulation.trace_columns().size();
+  simulation.run(&rows, s.output.every);
+  double written = 0.0;
+  for (auto _ : state) {
+    hic::io::TraceWriter writer("/dev/null", simulation.trace_columns());
+    for (std::size_t i = 0; i < rows.times.size(); ++i) {
+      writer.row(rows.times[i], rows.stages[i], rows.values.data() + i * rows.columns);
+    }
+    writer.finish();
+    written += static_cast<double>(rows.times.size());
+  }
+  state.counters["per_row"] =
+      benchmark::Counter(written, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
 
 void simulate(benchmark::State& state, const std::string& file, const std::string& method,
               bool trace) {
@@ -89,6 +123,11 @@ int main(int argc, char** argv) {
         })->Unit(benchmark::kMillisecond);
       }
     }
+  }
+  for (const Case& c : cases) {
+    benchmark::RegisterBenchmark((std::string("trace_rows/") + c.name).c_str(),
+                                 [=](benchmark::State& st) { write_rows(st, c.file); })
+        ->Unit(benchmark::kMillisecond);
   }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
-  libeigen3-dev libsundials-dev libcli11-dev nlohmann-json3-dev libvalijson-dev libmuparser-dev
+  libeigen3-dev libsundials-dev libcli11-dev nlohmann-json3-dev libvalijson-dev libmuparser-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox python3-numpy python3-scipy
   pybind11-dev python3-dev python3-pytest python3-pandas python3-hypothesis

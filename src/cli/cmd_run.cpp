@@ -1,5 +1,6 @@
 // hic-sim run [SCENARIO.json|-] [-o FILE|-] [--every N] [--param NAME=EXPR]... [--json]
 //             [--summary FILE|-] [-q|-v] [--allow-long]
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -114,8 +115,10 @@ int run_scenario(const RunOptions& o) {
   if (!o.no_trace) {
     std::vector<std::string> inputs;  // never overwritten by the trace
     if (!o.scenario.empty() && o.scenario != "-") inputs.push_back(o.scenario);
+    std::size_t longest_stage = 1;  // the width of a .npy trace's stage field
+    for (const auto& stage : s.stages) longest_stage = std::max(longest_stage, stage.name.size());
     writer.emplace(o.output.empty() ? s.name + ".csv" : o.output, pipeline.trace_columns(),
-                   inputs);
+                   inputs, longest_stage);
     for (const auto& stale : writer->removed_stale()) {
       std::cerr << "hic-sim: removed '" << stale << "', left by a run that was killed\n";
     }
@@ -170,7 +173,8 @@ void setup_run(CLI::App& app, int& exit_code) {
   sub->add_option("scenario", options->scenario,
                   "Scenario file (JSON; '-' for stdin; none: the built-in task)");
   sub->add_option("-o,--output", options->output,
-                  "Trace file (CSV; default <scenario name>.csv; '-' for stdout)");
+                  "Trace file (CSV; a NumPy array for a name ending in .npy; default "
+                  "<scenario name>.csv; '-' for stdout)");
   sub->add_flag("--no-trace", options->no_trace, "Write no trace (summary only)");
   sub->add_option("--every", options->every, "Write one trace row every N controller samples")
       ->check(CLI::Validator(

@@ -1,7 +1,11 @@
 target_link_libraries(hic_io PUBLIC hic_scenario hic_algebra hic_expr hic_engine hic_model nlohmann_json::nlohmann_json valijson)
+# Build only: the headers are compiled into shortest_double.cpp, nothing to export.
+target_link_libraries(hic_io PRIVATE $<BUILD_INTERFACE:fmt::fmt-header-only>)
 target_sources(hic_io PRIVATE
   trace_reader.cpp
   trace_writer.cpp
+  shortest_double.cpp
+  npy_header.cpp
   run_size.cpp
   parameter_overrides.cpp
   run_report.cpp

@@ -8,7 +8,6 @@
 
 #include <bit>
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -17,15 +16,19 @@
 
 #include "common/error.h"
 #include "common/path_check.h"
+#include "io/input_limits.h"
+#include "io/npy_header.h"
+#include "io/shortest_double.h"
 
 namespace hic::io {
 
 namespace {
 
 constexpr std::size_t kBufferSize = std::size_t{1} << 20;  // bytes
-// Room for one number: TraceWriter::kLongestNumber and some to spare.
-constexpr std::size_t kMaxNumber = 32;
+// Room for one number: write_shortest() stores whole words past the text's end.
+constexpr std::size_t kMaxNumber = kShortestDoubleRoom;
 static_assert(kMaxNumber >= TraceWriter::kLongestNumber);
+static_assert(kShortestDoubleMax == TraceWriter::kLongestNumber);
 constexpr int kMaxSymlinks = 40;  // as Linux's path resolution (ELOOP beyond)
 constexpr std::string_view kStdout = "-";
 
@@ -78,6 +81,10 @@ std::string follow_symlinks(std::string path) {
   fail("resolve", path, ELOOP);
 }
 
+bool ends_with_npy(std::string_view path) {
+  return path.size() > 4 && path.substr(path.size() - 4) == ".npy";
+}
+
 bool all_digits(std::string_view text) {
   return !text.empty() && text.size() <= 10 &&
          text.find_first_not_of("0123456789") == std::string_view::npos;
@@ -86,7 +93,7 @@ bool all_digits(std::string_view text) {
 }  // namespace
 
 TraceWriter::TraceWriter(std::string path, std::vector<std::string> columns,
-                         const std::vector<std::string>& inputs)
+                         const std::vector<std::string>& inputs, std::size_t longest_stage)
     : path_(std::move(path)),
       target_(path_),
       final_path_(path_),
@@ -99,6 +106,11 @@ TraceWriter::TraceWriter(std::string path, std::vector<std::string> columns,
     fd_ = STDOUT_FILENO;
   } else {
     open_target(inputs);
+  }
+  if (ends_with_npy(target_)) {
+    npy_stage_width_ = longest_stage > 0 ? longest_stage : kMaxScenarioNameLength;
+    write_npy_header();
+    return;
   }
   put("t,stage");
   for (const auto& name : columns_) {
@@ -130,6 +142,7 @@ void TraceWriter::open_target(const std::vector<std::string>& inputs) {
                   " is not written to; give a file, a character device or a FIFO");
   }
   if (exists && (S_ISCHR(info.st_mode) || S_ISFIFO(info.st_mode))) {
+    if (ends_with_npy(target_)) refuse_npy_through();  // before open(): a FIFO's blocks
     // Written through: replacing /dev/null or a pipe by a regular file is never wanted.
     fd_ = ::open(target_.c_str(), O_WRONLY | O_CLOEXEC);
     if (fd_ < 0) fail("open", path_, errno);
@@ -180,8 +193,57 @@ TraceWriter::~TraceWriter() {
   }
 }
 
+void TraceWriter::refuse_npy_through() const {
+  throw InputError("a .npy trace must be a regular file (its header gets the row count when "
+                   "the run ends); write CSV to a pipe or device",
+                   Location{path_, "", std::nullopt});
+}
+
+void TraceWriter::write_npy_header() {
+  std::vector<NpyField> fields{{"t", npy_double_type()},
+                               {"stage", "|S" + std::to_string(npy_stage_width_)}};
+  for (const auto& name : columns_) fields.push_back({name, npy_double_type()});
+  const std::string header = npy_header(fields, rows_);
+  if (npy_header_size_ == 0) {  // the first time: 0 rows, through the buffer
+    npy_header_size_ = header.size();
+    put(header);
+    return;
+  }
+  // At the end: the row count of the records in the file, in place (same length).
+  const ssize_t n = ::pwrite(fd_, header.data(), header.size(), 0);
+  if (n != static_cast<ssize_t>(header.size())) fail("write", temp_path_, n < 0 ? errno : ENOSPC);
+}
+
+// One record: t, the stage's bytes (NUL-padded, as NumPy's "S" type), the values.
+void TraceWriter::binary_row(double t, std::string_view stage, const double* values) {
+  if (stage.size() > npy_stage_width_) {
+    throw InputError("stage name '" + std::string(stage) + "' is longer than the " +
+                     std::to_string(npy_stage_width_) + " bytes of the .npy trace's stage field");
+  }
+  const std::size_t size = sizeof t + npy_stage_width_ + columns_.size() * sizeof(double);
+  if (kBufferSize - used_ < size) flush();
+  if (size > kBufferSize) throw std::logic_error("TraceWriter: a record longer than the buffer");
+  char* p = buffer_.get() + used_;
+  std::memcpy(p, &t, sizeof t);
+  p += sizeof t;
+  std::memcpy(p, stage.data(), stage.size());
+  std::memset(p + stage.size(), 0, npy_stage_width_ - stage.size());
+  p += npy_stage_width_;
+  std::memcpy(p, values, columns_.size() * sizeof(double));
+  used_ += size;
+  ++rows_;
+}
+
 void TraceWriter::row(double t, std::string_view stage, const double* values) {
   if (state_ != State::Open) throw std::logic_error("TraceWriter::row after finish");
+  if (binary()) {
+    if (stage != last_stage_) {
+      check_stage(stage);
+      last_stage_.assign(stage);
+    }
+    binary_row(t, stage, values);
+    return;
+  }
   // A stage name is checked once, when it differs from the last row's.
   if (stage != last_stage_) {
     check_stage(stage);
@@ -226,13 +288,13 @@ void TraceWriter::put(std::string_view text) {
   used_ += text.size();
 }
 
-// At most kMaxNumber characters at p; returns the end.
+// At most kLongestNumber characters at p (kMaxNumber of room); returns the end.
 char* TraceWriter::write_number(char* p, double value) {
   if (std::isnan(value)) {  // never "-nan": the sign of a NaN means nothing
     std::memcpy(p, "nan", 3);
     return p + 3;
   }
-  return std::to_chars(p, p + kMaxNumber, value).ptr;  // shortest round trip
+  return write_shortest(p, value);
 }
 
 char* TraceWriter::write_column(char* p, std::size_t column, double value) {
@@ -263,6 +325,7 @@ void TraceWriter::flush() {
       fail("write", temp_path_.empty() ? path_ : temp_path_, error);
     }
     done += static_cast<std::size_t>(n);
+    flushed_ += static_cast<std::size_t>(n);
   }
   used_ = 0;
 }
@@ -285,6 +348,7 @@ void TraceWriter::rename_to(const std::string& target) {
 void TraceWriter::finish() {
   if (state_ != State::Open) throw std::logic_error("TraceWriter::finish called twice");
   flush();
+  if (binary()) write_npy_header();
   close_file();
   if (!writes_through()) rename_to(target_);
   state_ = State::Finished;
@@ -303,6 +367,14 @@ void TraceWriter::finish_incomplete() {
     }
   };
   if (fd_ >= 0) attempt([&] { flush(); });
+  if (binary() && fd_ >= 0) {
+    attempt([&] {
+      // The records wholly in the file (a failed write may leave part of one).
+      const std::size_t record = sizeof(double) * (1 + columns_.size()) + npy_stage_width_;
+      rows_ = flushed_ > npy_header_size_ ? (flushed_ - npy_header_size_) / record : 0;
+      write_npy_header();
+    });
+  }
   attempt([&] { close_file(); });
   if (!writes_through()) {
     const std::string target = target_ + ".incomplete";

@@ -1,8 +1,12 @@
 #pragma once
-// Writes a simulation trace as CSV (docs/trace-format.md), the format io/trace_reader.h reads.
+// Writes a simulation trace as CSV (docs/trace-format.md), the format io/trace_reader.h reads,
+// or, for a path ending in ".npy", as a NumPy structured array with the same columns (fields
+// t, stage, <columns...>; the doubles bit for bit, the stage as bytes): see "Binary trace"
+// in docs/trace-format.md.
 //
 // Header `t,stage,<columns...>`, then one line per row: t and the values in the shortest
-// decimal form that reads back to the same double (std::to_chars), `nan`, `inf`, `-inf`.
+// decimal form that reads back to the same double (io/shortest_double.h: as std::to_chars),
+// `nan`, `inf`, `-inf`.
 // Rows go through a 1 MiB buffer written with write(2); row() never allocates.
 //
 // Where the data goes depends on what `path` is (docs/reliability.md, "Output files"):
@@ -43,8 +47,11 @@ class TraceWriter {
   // "stage" (hic::InputError otherwise). Throws hic::IoError when the file cannot be created,
   // or the target is a directory, a block device or a socket; hic::InputError when it is one
   // of `inputs`.
+  // A .npy trace must be a regular file (its header gets the row count at the end:
+  // hic::InputError otherwise); its stage field holds `longest_stage` bytes (0: the
+  // schema's bound on names), and a longer stage name in row() is an InputError.
   TraceWriter(std::string path, std::vector<std::string> columns,
-              const std::vector<std::string>& inputs = {});
+              const std::vector<std::string>& inputs = {}, std::size_t longest_stage = 0);
   TraceWriter(const TraceWriter&) = delete;
   TraceWriter& operator=(const TraceWriter&) = delete;
   ~TraceWriter();
@@ -84,11 +91,15 @@ class TraceWriter {
   const std::vector<std::string>& columns() const { return columns_; }
   std::size_t rows() const { return rows_; }
   bool finished() const { return state_ != State::Open; }
+  bool binary() const { return npy_stage_width_ != 0; }  // a .npy trace
 
  private:
   enum class State { Open, Finished, Incomplete };
 
   void put(std::string_view text);
+  void binary_row(double t, std::string_view stage, const double* values);
+  void write_npy_header();
+  [[noreturn]] void refuse_npy_through() const;
   static char* write_number(char* p, double value);
   char* write_column(char* p, std::size_t column, double value);
   void check_stage(std::string_view stage);
@@ -110,6 +121,9 @@ class TraceWriter {
   std::unique_ptr<char[]> buffer_;
   std::size_t used_ = 0;
   std::size_t rows_ = 0;
+  std::size_t flushed_ = 0;         // bytes written to the file
+  std::size_t npy_stage_width_ = 0;  // 0: CSV
+  std::size_t npy_header_size_ = 0;
   std::string last_stage_;  // the last row's, checked (256 bytes reserved)
   // Per column, the last row's value and its text: a value equal to the row above (a held
   // command, a settled position: about 40 % of a PUMA press trace's numbers) is copied, not

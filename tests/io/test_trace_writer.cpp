@@ -503,6 +503,42 @@ TEST_F(TraceWriterTest, StaleTemporaryOfADeadProcessIsRemoved) {
   EXPECT_TRUE(fs::exists(other));
 }
 
+// A .npy trace: the header (numpy.lib.format 1.0) says the records the file holds, also when
+// the run did not finish; a record is t, the stage's bytes NUL-padded, then the doubles.
+TEST_F(TraceWriterTest, NpyHeaderCountsTheRecordsInTheFileAlsoWhenIncomplete) {
+  for (const bool complete : {true, false}) {
+    const std::string path = file(complete ? "a.npy" : "b.npy");
+    {
+      TraceWriter writer(path, {"x1", "F1"}, {}, 5);
+      const double values[] = {0.25, -0.0};
+      for (int i = 0; i < 3; ++i) writer.row(0.001 * i, i < 2 ? "app" : "press", values);
+      EXPECT_THROW(writer.row(1.0, "toolong", values), InputError);
+      complete ? writer.finish() : writer.finish_incomplete();
+    }
+    const std::string bytes = slurp(complete ? path : path + ".incomplete");
+    ASSERT_GT(bytes.size(), 10u);
+    EXPECT_EQ(bytes.substr(0, 8), std::string("\x93NUMPY\x01\x00", 8));
+    const std::size_t header = 10 + static_cast<unsigned char>(bytes[8]) +
+                               256 * static_cast<unsigned char>(bytes[9]);
+    EXPECT_EQ(header % 64, 0u);
+    const std::string dict = bytes.substr(10, header - 10);
+    EXPECT_NE(dict.find("{'descr': [('t', '<f8'), ('stage', '|S5'), ('x1', '<f8'), "
+                        "('F1', '<f8'), ], 'fortran_order': False, 'shape': (3,), }"),
+              std::string::npos)
+        << dict;
+    EXPECT_EQ(dict.back(), '\n');
+    const std::size_t record = 8 + 5 + 2 * 8;
+    ASSERT_EQ(bytes.size(), header + 3 * record);
+    double t = 0.0, f1 = 1.0;
+    std::memcpy(&t, bytes.data() + header + 2 * record, 8);
+    std::memcpy(&f1, bytes.data() + header + 2 * record + 8 + 5 + 8, 8);
+    EXPECT_EQ(t, 0.002);
+    EXPECT_TRUE(f1 == 0.0 && std::signbit(f1));  // -0 kept
+    EXPECT_EQ(bytes.substr(header + 2 * record + 8, 5), "press");
+    EXPECT_EQ(bytes.substr(header + 8, 5), std::string("app\0\0", 5));
+  }
+}
+
 TEST(TraceWriterSize, MaxRowBytesBoundsEveryRow) {
   // The longest numbers there are, in every column.
   const double worst = -2.2250738585072014e-308;

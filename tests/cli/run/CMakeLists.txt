@@ -11,3 +11,9 @@ add_test(NAME cli_run_urdf_read_once
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_run_urdf_read_once PROPERTIES LABELS cli TIMEOUT 120
                      SKIP_RETURN_CODE 77)
+
+# hic-sim run -o X.npy: the CSV's columns and rows bit for bit, read with numpy.
+add_test(NAME cli_run_npy_trace
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_npy_trace.sh $<TARGET_FILE:hic-sim>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_run_npy_trace PROPERTIES LABELS cli TIMEOUT 120)
