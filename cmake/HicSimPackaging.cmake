@@ -131,11 +131,30 @@ set(CPACK_PACKAGE_NAME hic-sim)
 set(CPACK_PACKAGE_VENDOR "hic-sim")
 set(CPACK_PACKAGE_CONTACT "hic-sim maintainers <hic-sim@localhost>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+# The extended description, lines under 80 columns (lintian).
+set(CPACK_PACKAGE_DESCRIPTION "hic-sim simulates hybrid impedance control (HIC) of robot manipulators
+from JSON scenarios: a port or a URDF serial chain against environments and
+contact, with the duality principle and sampled-data stability checked, runs
+traced to CSV, parameter sweeps, frequency-response analysis and plots. It
+ships the hic-sim command line, the Python module hicsim, the C++ libraries
+with their CMake package, the shipped scenarios with their models, and the
+documentation.")
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # hic-sim_<version>_<arch>.deb
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_STRIP_FILES ON)  # Debian policy 10.1 (lintian: unstripped-binary-or-object)
+# What lintian asks of a native package beside the copyright file: a changelog, compressed
+# with gzip -9n (reproducible: no name, no time stamp), and the overrides with their reasons.
+configure_file(${PROJECT_SOURCE_DIR}/packaging/changelog.in ${PROJECT_BINARY_DIR}/packaging/changelog @ONLY)
+find_program(HIC_GZIP gzip REQUIRED)
+execute_process(COMMAND ${HIC_GZIP} -9nc ${PROJECT_BINARY_DIR}/packaging/changelog
+                OUTPUT_FILE ${PROJECT_BINARY_DIR}/packaging/changelog.gz COMMAND_ERROR_IS_FATAL ANY)
+install(FILES ${PROJECT_BINARY_DIR}/packaging/changelog.gz DESTINATION ${CMAKE_INSTALL_DOCDIR}
+        COMPONENT runtime)
+install(FILES ${PROJECT_SOURCE_DIR}/packaging/lintian-overrides
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/lintian/overrides RENAME hic-sim COMPONENT runtime)
 if(HIC_SIM_PYTHON)
   # The module is built for this interpreter's ABI (cpython-3XY).
   math(EXPR _hic_next_minor "${Python3_VERSION_MINOR} + 1")

@@ -11,13 +11,16 @@ pybind11_add_module(hicsim_core MODULE
   src/python_interrupt.cpp
   src/py_sweep.cpp
   src/py_analysis.cpp
+  src/py_chain.cpp
+  src/py_plot.cpp
 )
 target_link_libraries(hicsim_core PRIVATE hic_core hic_warnings)
 set_target_properties(hicsim_core PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${HIC_SIM_PYTHON_DIR}/hicsim)
 
-set(HIC_SIM_PYTHON_SOURCES hicsim/__init__.py hicsim/_core.pyi hicsim/py.typed)
+set(HIC_SIM_PYTHON_SOURCES hicsim/__init__.py hicsim/_core.pyi hicsim/py.typed hicsim/metrics.py
+    hicsim/reports.py hicsim/plotting.py)
 foreach(file ${HIC_SIM_PYTHON_SOURCES})
   configure_file(${file} ${HIC_SIM_PYTHON_DIR}/${file} COPYONLY)
 endforeach()

@@ -14,6 +14,7 @@ packages=(
   slurmctld slurmd munge
   clang libclang-rt-14-dev
   strace
+  python3-matplotlib jupyter-nbconvert python3-nbformat python3-ipykernel
 )
 
 missing=()

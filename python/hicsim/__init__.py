@@ -54,11 +54,16 @@ except ImportError as _error:
     if _explained is _error:
         raise
     raise _explained from None  # the original says "partially initialized module": misleading
-from ._core import InputError, Scenario, Trace
+from ._core import Chain, InputError, Scenario, Trace
+from . import metrics
+from .plotting import plot_bode, plot_figure, plot_path3d, plot_trace
+from .reports import AnalysisReport, DiffReport, DualityReport, complex_array
 
 __all__ = [
     "InputError", "DesignCheckError", "Scenario", "Trace", "Outcome", "RunResult", "run",
     "check_duality", "analyze", "diff", "read_trace", "sweep", "sweep_grid", "__version__",
+    "Chain", "AnalysisReport", "DualityReport", "DiffReport", "metrics", "plot_trace",
+    "plot_figure", "plot_path3d", "plot_bode",
 ]
 __version__: str = _core.__version__
 
@@ -138,13 +143,25 @@ class RunResult:
     def __len__(self) -> int:
         return len(self.trace["t"])
 
-    def to_pandas(self):
-        """The trace as a pandas DataFrame (one column per trace column)."""
-        try:
-            import pandas
-        except ImportError as e:  # pandas is optional
-            raise ImportError("RunResult.to_pandas() needs pandas (Debian: python3-pandas)") from e
-        return pandas.DataFrame(self.trace)
+    def to_pandas(self, index: Optional[str] = None):
+        """The trace as a pandas DataFrame (one column per trace column); ``index="t"`` (or
+        another column's name) makes that column the index."""
+        return _data_frame(self.trace, index, "RunResult.to_pandas()")
+
+    @property
+    def stage_metrics(self) -> List[Dict[str, Any]]:
+        """Per stage visit, in order: {"stage", "entered", "left", "samples", "axes": [per
+        axis metrics]} (``summary["stage_metrics"]``; empty for an interrupted run)."""
+        return self.summary.get("stage_metrics", [])
+
+    def plot(self, columns: Optional[Sequence[str]] = None, x: str = "t", title: str = "",
+             fig=None):
+        """The trace's columns against time through matplotlib, as ``hic-sim plot``
+        (:func:`hicsim.plot_trace`): one panel per unit, the stages marked."""
+        return plot_trace(self, columns, x, title or self.scenario.name, fig)
+
+    def _repr_html_(self) -> str:
+        return _run_html(self)
 
     def to_structured(self) -> np.ndarray:
         """The trace as a numpy structured array (stage as a fixed-width string)."""
@@ -157,6 +174,71 @@ class RunResult:
     def __repr__(self) -> str:
         return (f"<hicsim.RunResult {self.scenario.name!r}: {self.outcome.status}, "
                 f"{len(self)} rows x {len(self.trace)} columns>")
+
+
+RunResult.stage_metrics.__doc__ = (RunResult.stage_metrics.__doc__ or "") + "\n\n" + metrics.TEXT
+
+
+def _data_frame(columns: Mapping[str, Any], index: Optional[str], what: str):
+    try:
+        import pandas
+    except ImportError as e:  # pandas is optional
+        raise ImportError(f"{what} needs pandas (Debian: python3-pandas)") from e
+    frame = pandas.DataFrame(dict(columns))
+    if index is not None:
+        if index not in frame.columns:
+            raise KeyError(f"no column {index!r} to index by (columns: {', '.join(frame.columns)})")
+        frame = frame.set_index(index)
+    return frame
+
+
+def _run_html(r: "RunResult") -> str:
+    from .reports import _esc, _number, _verdict, table_html
+    status = _esc(r.outcome.status)
+    head = (f"<b>{_esc(r.scenario.name)}</b>: {_verdict(r.ok, status, status)}"
+            f" at t = {_number(r.outcome.time)} s, {len(r)} rows &times; {len(r.trace)} columns"
+            + (f"<br>{_esc(r.outcome.message)}" if r.outcome.message else ""))
+    stages = [[_esc(s["name"]), _number(s["entered"])] for s in r.stages]
+    rows = []
+    for m in r.stage_metrics:
+        for a in m["axes"]:
+            position = a["mode"] == "position"
+            rows.append([_esc(m["stage"]), _esc(a["axis"]), _esc(a["mode"]),
+                         _number(a["rms_position_error"] if position else a["rms_force_error"]),
+                         _number(a["max_position_error"] if position else a["max_force_error"]),
+                         _number(a["peak_force"]), _esc(a["step_quantity"]),
+                         _number(a["overshoot_percent"]), _number(a["settling_time"])])
+    return (head + table_html(["stage", "entered (s)"], stages)
+            + (table_html(["stage", "axis", "mode", "RMS error", "max error", "peak |F| (N)",
+                           "step in", "overshoot (%)", "settling (s)"], rows,
+                          "stage metrics (help(hicsim.metrics))") if rows else ""))
+
+
+def _scenario_html(s: Scenario) -> str:
+    from .reports import _esc, _number, table_html
+    params = [[_esc(k), _number(v), "override" if k in s.overrides else ""]
+              for k, v in s.parameters.items()]
+    head = (f"<b>{_esc(s.name)}</b> ({_esc(s.file or s.base_dir)})<br>{_esc(s.description)}<br>"
+            f"{s.axes} axes, {_number(s.duration)} s at {_number(s.sample_rate)} Hz; stages: "
+            f"{_esc(', '.join(s.stages))}")
+    return head + table_html(["parameter", "value", ""], params)
+
+
+Scenario._repr_html_ = _scenario_html  # type: ignore[attr-defined]
+
+
+def _trace_to_dict(trace: Trace) -> Dict[str, np.ndarray]:
+    """The columns as numpy arrays: float64, or str for text columns (the stage)."""
+    return {name: np.asarray(trace.column(name)) for name in trace.names}
+
+
+def _trace_to_pandas(trace: Trace, index: Optional[str] = None):
+    """The columns as a DataFrame; ``index="t"`` makes a column the index."""
+    return _data_frame(_trace_to_dict(trace), index, "Trace.to_pandas()")
+
+
+Trace.to_dict = _trace_to_dict  # type: ignore[attr-defined]
+Trace.to_pandas = _trace_to_pandas  # type: ignore[attr-defined]
 
 
 class DesignCheckError(RuntimeError):
@@ -208,46 +290,102 @@ def _raise_interrupt(exception: Optional[BaseException], partial: Any) -> None:
 
 def check_duality(scenario: Optional[Scenario] = None, *, env: Optional[str] = None,
                   manipulator: Optional[str] = None, mode: Optional[str] = None,
-                  params: Optional[Mapping[str, float]] = None) -> Dict[str, Any]:
+                  params: Optional[Mapping[str, float]] = None) -> DualityReport:
     """The duality principle (section III-C), realizability and stability, as
     ``hic-sim check-duality --json``: {"ok": bool, "checks": [...]}.
 
     Either every stage and axis of ``scenario`` (with the sampled-data verdict at its rate),
     or one pair: ``check_duality(env="Be + Ke/s", manipulator="M*s + B", mode="force",
-    params={...})``."""
+    params={...})``. A :class:`DualityReport` (a dict; the closed-loop poles as complex
+    arrays)."""
     pair = (env, manipulator, mode)
     if scenario is not None:
         if any(x is not None for x in pair) or params is not None:
             raise TypeError("give either a scenario or env/manipulator/mode, not both "
                             "(use scenario.with_params for a scenario's parameters)")
-        return _core.check_duality_scenario(scenario)
+        return _duality_report(_core.check_duality_scenario(scenario))
     if any(x is None for x in pair):
         raise TypeError("give a scenario, or all of env, manipulator and mode")
-    return _core.check_duality_pair(env, manipulator, mode, dict(params or {}))
+    return _duality_report(_core.check_duality_pair(env, manipulator, mode, dict(params or {})))
+
+
+def _duality_report(raw: Dict[str, Any]) -> DualityReport:
+    for check in raw["checks"]:
+        check["poles"] = complex_array(check["poles"])
+    return DualityReport(raw)
 
 
 def analyze(scenario: Scenario, *, omega: Optional[Sequence[float]] = None,
             start: float = 0.1, stop: float = 1e4, points: int = 400, edges: bool = True,
-            sampled: bool = True) -> Dict[str, Any]:
+            sampled: bool = True) -> AnalysisReport:
     """The closed loops of every stage and axis, as ``hic-sim analyze --json`` (poles, zeros,
-    DC gains, bandwidth, sampled-data verdict, stability edges), plus
+    DC gains, bandwidth, sampled-data verdict, stability edges; docs/analysis.md), as an
+    :class:`AnalysisReport` (a dict): poles, zeros and eigenvalues are complex numpy arrays;
+    each transfer function has ``"discrete"``, its zero-order-hold equivalent H(z) at the
+    controller's period (``"sample_time"``, s; ``"numerator"``/``"denominator"`` highest
+    power of z first, as ``scipy.signal.dlti(num, den, dt=sample_time)`` takes them;
+    ``None`` for an improper H(s), which has none); and
     ``"frequency_response": {"omega": array (rad/s), "curves": {name: complex array}}``
     on ``omega`` (default: ``points`` log-spaced from ``start`` to ``stop`` rad/s, the CLI's
     grid). Curve names are "<stage>.<axis>.<tf>" and, with ``sampled``,
-    "<stage>.<axis>.<tf>.sampled" (the discrete command responses; NaN above Nyquist)."""
-    grid = (_core.log_grid(start, stop, points) if omega is None
-            else [float(w) for w in np.asarray(omega, dtype=float).ravel()])
+    "<stage>.<axis>.<tf>.sampled" (the discrete command responses; NaN above Nyquist).
+
+    Ctrl-C stops it within a few ms (between two axes, or two pieces of 64 frequencies):
+    the signal's exception (KeyboardInterrupt) is raised with ``partial_result`` None (an
+    analysis is not kept half done; without a large ``omega`` it is redone in well under a
+    second). There is no design computation (``hic-sim design``) in hicsim yet."""
+    grid = np.ascontiguousarray(_core.log_grid(start, stop, points) if omega is None
+                                else np.asarray(omega, dtype=float).ravel(), dtype=float)
     raw = _core.analyze(scenario, grid, edges, sampled)
+    _raise_interrupt(raw.pop("interrupt", None), None)
     report = raw["report"]
+    sample_time = 1.0 / float(report["sample_rate"])
+    for axis, realisations in zip(report["axes"], raw["zoh"]):
+        for transfer, zoh in zip(axis["transfer_functions"], realisations):
+            _complex_roots(transfer)
+            transfer["discrete"] = None if zoh is None else _z_transfer(zoh, sample_time)
+        sampled_data = axis["sampled_data"]
+        for key in ("eigenvalues", "hidden_eigenvalues"):
+            sampled_data[key] = complex_array(sampled_data[key])
+    for joint in (report.get("joint_space") or {}).get("joints", []):
+        for loop in joint["loops"]:
+            loop["poles"] = complex_array(loop["poles"])
     report["frequency_response"] = {"omega": raw["omega"], "curves": raw["responses"]}
-    return report
+    return AnalysisReport(report)
+
+
+def _complex_roots(transfer: Dict[str, Any]) -> None:
+    transfer["poles"] = complex_array(transfer["poles"])
+    transfer["zeros"] = complex_array(transfer["zeros"])
+    for d in transfer["dominant_poles"]:
+        d["pole"] = complex(*d["pole"])
+
+
+def _z_transfer(zoh: Tuple[np.ndarray, ...], sample_time: float) -> Dict[str, Any]:
+    """H(z) = Cd (zI - Ad)^-1 Bd + Dd of the library's exact ZOH realisation
+    (algebra/state_space.h: discretize_zoh), formed as scipy.signal.ss2tf does:
+    den = det(zI - Ad), num = det(zI - Ad + Bd Cd) + (Dd - 1) den."""
+    A, B, C, D = zoh
+    if A.size == 0:  # a constant gain
+        return {"method": "zoh", "sample_time": sample_time, "numerator": np.array([D[0, 0]]),
+                "denominator": np.array([1.0]), "coefficient_order": "highest power first",
+                "poles": np.array([], dtype=complex)}
+    den = np.poly(A)
+    num = np.poly(A - B @ C) + (D[0, 0] - 1.0) * den
+    return {"method": "zoh", "sample_time": sample_time, "numerator": np.real(num),
+            "denominator": np.real(den), "coefficient_order": "highest power first",
+            "poles": np.linalg.eigvals(A)}
 
 
 TraceLike = Union[str, "os.PathLike[str]", RunResult, Trace, Mapping[str, Any], np.ndarray]
 
 
 def read_trace(path: Union[str, "os.PathLike[str]"]) -> Trace:
-    """Reads a trace CSV (docs/trace-format.md) as hic-sim diff does."""
+    """Reads a trace CSV (docs/trace-format.md) as hic-sim diff does, exactly: every number
+    is the very double written (std::from_chars of the shortest round-trip decimals, where
+    pandas' default parser is 1 ulp off for some). ``trace["F1"]`` (or ``.column``) a numeric
+    column as a float64 array, a text column (the stage) as a list; ``.to_dict()`` every
+    column as a numpy array (as ``RunResult.trace``), ``.to_pandas(index=None)``."""
     return _core.read_trace(os.fspath(path))
 
 
@@ -282,7 +420,7 @@ def _as_trace(data: Any, label: str) -> Trace:
 def diff(expected: TraceLike, actual: TraceLike, *, atol: Optional[float] = None,
          rtol: Optional[float] = None,
          tolerances: Optional[Mapping[str, Mapping[str, float]]] = None,
-         interpolate: bool = False, ignore: Sequence[str] = ()) -> Dict[str, Any]:
+         interpolate: bool = False, ignore: Sequence[str] = ()) -> DiffReport:
     """Compares two traces inside a tolerance tube, as ``hic-sim diff --json``
     (docs/diff.md): a sample passes when |actual - expected| <= atol + rtol * range of the
     expected column. The result's "same" is the verdict.
@@ -291,11 +429,11 @@ def diff(expected: TraceLike, actual: TraceLike, *, atol: Optional[float] = None
     structured array, a pandas DataFrame, or a Trace. ``tolerances``: per column
     {"F1": {"atol": 1e-3}, ...}; ``interpolate`` reads the actual trace at the expected
     times; ``ignore`` lists columns to leave out."""
-    return _core.diff(_as_trace(expected, "<expected>"), _as_trace(actual, "<actual>"),
+    return DiffReport(_core.diff(_as_trace(expected, "<expected>"), _as_trace(actual, "<actual>"),
                       DEFAULT_ATOL if atol is None else float(atol),
                       DEFAULT_RTOL if rtol is None else float(rtol),
                       {str(k): dict(v) for k, v in (tolerances or {}).items()},
-                      bool(interpolate), [str(c) for c in ignore])
+                      bool(interpolate), [str(c) for c in ignore]))
 
 
 SweepLike = Union[str, "os.PathLike[str]", Mapping[str, Any]]

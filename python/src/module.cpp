@@ -5,6 +5,8 @@
 #include "hic/version.h"
 #include "errors.h"
 #include "py_analysis.h"
+#include "py_chain.h"
+#include "py_plot.h"
 #include "py_run.h"
 #include "py_scenario.h"
 #include "py_sweep.h"
@@ -17,4 +19,6 @@ PYBIND11_MODULE(_core, m) {
   hicsim::bind_run(m);
   hicsim::bind_analysis(m);
   hicsim::bind_sweep(m);
+  hicsim::bind_chain(m);
+  hicsim::bind_plot(m);
 }

@@ -1,5 +1,6 @@
 #include "py_analysis.h"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <map>
@@ -12,6 +13,7 @@
 #include <pybind11/stl.h>
 
 #include "algebra/impedance_parser.h"
+#include "algebra/state_space.h"
 #include "analysis/analysis_report.h"
 #include "analysis/diff_report_format.h"
 #include "analysis/duality_report.h"
@@ -21,6 +23,7 @@
 #include "io/trace_reader.h"
 #include "json_to_python.h"
 #include "py_scenario.h"
+#include "python_interrupt.h"
 
 namespace py = pybind11;
 using hic::scenario::ParameterMap;
@@ -59,26 +62,89 @@ py::array_t<std::complex<double>> complex_array(const std::vector<std::complex<d
   return out;
 }
 
+// bode_table over `omega` in pieces, so that the stop polls come every few ms; the values
+// are pointwise, the same as one call's.
+hic::analysis::BodeTable chunked_bode_table(const hic::analysis::AnalysisReport& report,
+                                            const std::vector<double>& omega, bool sampled) {
+  constexpr std::size_t kChunk = 64;  // ~3 ms of the largest shipped analysis (18 axes)
+  hic::analysis::BodeTable table;
+  table.omega = omega;
+  std::size_t begin = 0;
+  do {
+    const auto end = std::min(omega.size(), begin + kChunk);
+    auto part = hic::analysis::bode_table(
+        report, std::vector<double>(omega.begin() + static_cast<std::ptrdiff_t>(begin),
+                                    omega.begin() + static_cast<std::ptrdiff_t>(end)),
+        sampled);
+    if (begin == 0) table.curves = std::move(part.curves);
+    for (std::size_t c = 0; begin > 0 && c < part.curves.size(); ++c) {
+      auto& values = table.curves[c].values;
+      values.insert(values.end(), part.curves[c].values.begin(), part.curves[c].values.end());
+    }
+    begin = end;
+  } while (begin < omega.size() && !hic::interrupt_requested());
+  return table;
+}
+
+py::array_t<double> matrix_array(const Eigen::MatrixXd& m) {
+  py::array_t<double> out({static_cast<py::ssize_t>(m.rows()), static_cast<py::ssize_t>(m.cols())});
+  auto view = out.mutable_unchecked<2>();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    for (Eigen::Index j = 0; j < m.cols(); ++j) view(i, j) = m(i, j);
+  }
+  return out;
+}
+
+// Per stage and axis, per transfer function, the exact zero-order-hold discretisation at the
+// controller's period T (algebra/state_space.h) as (Ad, Bd, Cd, Dd); None for an improper one
+// (it has no ZOH equivalent). hicsim/__init__.py forms the z transfer function from it.
+py::list zoh_realisations(const hic::analysis::AnalysisReport& report) {
+  py::list axes;
+  const double T = 1.0 / report.sample_rate;
+  for (const auto& a : report.axes) {
+    py::list transfers;
+    for (const auto& t : a.transfers) {
+      if (!t.tf.H.is_proper()) {
+        transfers.append(py::none());
+        continue;
+      }
+      const hic::StateSpace d = hic::discretize_zoh(hic::to_state_space(t.tf.H), T);
+      transfers.append(py::make_tuple(matrix_array(d.A), matrix_array(d.B), matrix_array(d.C),
+                                      matrix_array(d.D)));
+    }
+    axes.append(transfers);
+  }
+  return axes;
+}
+
 // The report of `hic-sim analyze --json` and, on `omega`, every frequency response
-// (the curves of `analyze --csv`) as complex arrays.
-py::object analyze(const PyScenario& s, const std::vector<double>& omega, bool edges,
-                   bool sampled) {
+// (the curves of `analyze --csv`) as complex arrays, and the ZOH realisations. A signal
+// handler's exception (Ctrl-C) stops it between two axes or two pieces of `omega`: then
+// "interrupt" holds it and nothing else is returned.
+py::object analyze(const PyScenario& s,
+                   const py::array_t<double, py::array::c_style | py::array::forcecast>& grid,
+                   bool edges, bool sampled) {
+  const std::vector<double> omega(grid.data(), grid.data() + grid.size());
   hic::analysis::AnalyzeOptions options;
   options.edges = edges;
   hic::analysis::AnalysisReport report;
   hic::analysis::BodeTable table;
+  const PythonSignalCheck interrupt;
   {
     py::gil_scoped_release release;
     report = hic::analysis::analyze_scenario(*s.compiled, options);
-    table = hic::analysis::bode_table(report, omega, sampled);
+    if (!report.interrupted) table = chunked_bode_table(report, omega, sampled);
   }
+  py::dict out;
+  out["interrupt"] = interrupt.exception();
+  if (!out["interrupt"].is_none()) return out;
   py::dict responses;
   for (const auto& curve : table.curves) responses[py::str(curve.name)] = complex_array(curve.values);
-  py::dict out;
   out["report"] = to_python(hic::analysis::report_to_json(report));
   out["omega"] = py::array_t<double>(static_cast<py::ssize_t>(table.omega.size()),
                                      table.omega.data());
   out["responses"] = responses;
+  out["zoh"] = zoh_realisations(report);
   return out;
 }
 
@@ -161,20 +227,28 @@ void bind_analysis(py::module_& m) {
   m.def("log_grid", &hic::analysis::log_grid, py::arg("start"), py::arg("stop"),
         py::arg("points"), "Log-spaced frequencies from `start` to `stop` rad/s.");
 
+  const auto column = [](const hic::Trace& t, const std::string& name) -> py::object {
+    const auto k = t.index_of(name);
+    if (!k) throw py::key_error(name);
+    if (t.is_text[*k]) return py::cast(t.text[*k]);
+    return py::array_t<double>(static_cast<py::ssize_t>(t.numeric[*k].size()),
+                               t.numeric[*k].data());
+  };
   py::class_<hic::Trace>(m, "Trace", "A trace as hic-sim diff reads it: named columns.")
       .def_property_readonly("source", [](const hic::Trace& t) { return t.source; })
       .def_property_readonly("names", [](const hic::Trace& t) { return t.names; })
       .def_property_readonly("rows", &hic::Trace::rows)
-      .def(
-          "column",
-          [](const hic::Trace& t, const std::string& name) -> py::object {
-            const auto k = t.index_of(name);
-            if (!k) throw py::key_error(name);
-            if (t.is_text[*k]) return py::cast(t.text[*k]);
-            return py::array_t<double>(static_cast<py::ssize_t>(t.numeric[*k].size()),
-                                       t.numeric[*k].data());
-          },
-          py::arg("name"), "A numeric column as a float64 array, a text column as a list.");
+      .def("column", column, py::arg("name"),
+           "A numeric column as a float64 array, a text column as a list.")
+      .def("__getitem__", column, py::arg("name"))
+      .def("__contains__",
+           [](const hic::Trace& t, const std::string& name) { return t.index_of(name).has_value(); })
+      .def("__len__", &hic::Trace::rows)
+      .def("keys", [](const hic::Trace& t) { return t.names; })
+      .def("__repr__", [](const hic::Trace& t) {
+        return "<hicsim.Trace " + t.source + ": " + std::to_string(t.rows()) + " rows x " +
+               std::to_string(t.columns()) + " columns>";
+      });
   m.attr("DEFAULT_ATOL") = hic::kDefaultAtol;
   m.attr("DEFAULT_RTOL") = hic::kDefaultRtol;
   m.def("read_trace", &hic::read_trace, py::arg("path"), "Reads a trace CSV file.");

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "algebra/impedance_class.h"
+#include "common/interrupt.h"
 #include "engine/model.h"
 
 namespace hic::analysis {
@@ -54,6 +55,10 @@ AnalysisReport analyze_scenario(const engine::Model& model, const AnalyzeOptions
   std::size_t k = 0;
   for (const auto& stage : s.stages) {
     for (std::size_t i = 0; i < stage.axes.size(); ++i, ++k) {
+      if (interrupt_requested()) {  // an axis takes milliseconds (the edges search)
+        report.interrupted = true;
+        return report;
+      }
       const auto& axis = stage.axes[i];
       AxisAnalysis a;
       a.stage = stage.name;

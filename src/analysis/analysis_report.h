@@ -41,6 +41,9 @@ struct AnalysisReport {
   std::vector<AxisAnalysis> axes;
   // Joint-space controllers (VSMFC, computed torque): no ports; what the design alone tells.
   std::optional<JointSpaceAnalysis> joint_space;
+  // A stop request (common/interrupt.h: the Python module's Ctrl-C) ended the analysis
+  // between two axes: `axes` holds those before it. The CLI's analyze installs no handler.
+  bool interrupted = false;
   // Every sampled-data verdict passes (stable or marginally stable; continuous instability
   // and unrealisable designs fail), and so does the joint-space analysis, if any.
   bool ok() const;

@@ -133,11 +133,7 @@ void panel_commands(std::ostream& out, const PlotPanel& p, std::size_t index, bo
   out << (p.three_d ? "splot " : "plot ");
   for (std::size_t s = 0; s < p.series.size(); ++s) {
     const auto& series = p.series[s];
-    std::string style = series.style;
-    if (style.empty()) {
-      style = std::string("lines lw 1.5 lc rgb \"") + kColours[s % kColourCount] + "\"" +
-              (s >= kColourCount ? " dt 2" : "");
-    }
+    const std::string style = series.style.empty() ? default_series_style(s) : series.style;
     out << (s ? ", \\\n     " : "") << "$d" << index << '_' << s
         << (p.three_d ? " using 1:2:3 with " : " using 1:2 with ") << style << " title "
         << quoted(series.label);
@@ -146,6 +142,11 @@ void panel_commands(std::ostream& out, const PlotPanel& p, std::size_t index, bo
 }
 
 }  // namespace
+
+std::string default_series_style(std::size_t index) {
+  return std::string("lines lw 1.5 lc rgb \"") + kColours[index % kColourCount] + "\"" +
+         (index >= kColourCount ? " dt 2" : "");
+}
 
 AxisRange parse_axis_range(const std::string& option, const std::string& text) {
   const std::size_t colon = text.find(':');

@@ -4,6 +4,7 @@
 // boundaries). The script is generated text; the data travel inside it as datablocks, and
 // gnuplot reads it on stdin. The terminal follows the output's extension: .svg -> svg,
 // .png -> pngcairo, .pdf -> pdfcairo. docs/plots.md.
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,6 +31,10 @@ struct AxisRange {
 // Parses "LO:HI" with either end optional; throws InputError naming `option` otherwise
 // (not two numbers, or LO >= HI).
 AxisRange parse_axis_range(const std::string& option, const std::string& text);
+
+// The gnuplot style of a panel's series number `index` whose own style is "": a colour of
+// the palette, dashed once the palette is used up.
+std::string default_series_style(std::size_t index);
 
 enum class KeyPlace {
   OutsideRight,  // beside the panel (time plots: the curves keep the whole width)

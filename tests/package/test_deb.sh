@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # cpack -G DEB, then: the control file (name, version, runtime Depends: the shared runtime
 # libraries (muparser, urdfdom, KDL; SUNDIALS is linked statically, so none of its packages)
-# and no -dev package, each an existing Debian package), the file list,
+# and no -dev package, each an existing Debian package, the very line docs/library.md
+# states), lintian without errors, the file list,
 # and the package unpacked into a throwaway root (dpkg -x) runs a scenario from another
 # directory, with the binary and with the Python module.
 # Usage: test_deb.sh BUILD_DIR VERSION [PYTHON PY_SITE_DIR]
@@ -40,6 +41,23 @@ for pkg in $(echo "$depends" | tr ',|' '\n\n' | sed 's/(.*)//; s/ //g' | sort -u
     fail "Depends names $pkg, which is not an installed Debian package here"
 done
 
+# docs/library.md states the Depends of the package built here (Debian 12, amd64): the same.
+SRC=$(cd "$(dirname "$0")/../.." && pwd)
+documented=$(grep -m1 '^Depends: ' "$SRC/docs/library.md" | sed 's/^Depends: //')
+[ "$documented" = "$depends" ] ||
+  fail "docs/library.md's Depends line is not the built package's; it is now:
+Depends: $depends"
+
+# lintian: no errors (warnings are listed; packaging/lintian-overrides says why a tag is
+# overridden).
+if command -v lintian >/dev/null; then
+  lintian --tag-display-limit 0 "$deb" >"$WORK/lintian" 2>&1
+  cat "$WORK/lintian"
+  grep -q '^E: ' "$WORK/lintian" && fail "lintian reports errors: $(grep '^E: ' "$WORK/lintian")"
+else
+  echo "SKIP lintian: not installed (Debian lintian, scripts/install-deps.sh)"
+fi
+
 dpkg-deb -c "$deb" | awk '{print $NF}' >"$WORK/files"
 for f in ./usr/bin/hic-sim ./usr/share/hic-sim/scenarios/peg_in_hole.json \
          ./usr/share/hic-sim/schemas/scenario.schema.json ./usr/lib/cmake/hicsim/hicsimConfig.cmake \
@@ -50,7 +68,8 @@ if [ -n "$PY" ]; then
   grep -q "^\./usr/$SITE/hicsim/_core\..*so$" "$WORK/files" || fail "no ./usr/$SITE/hicsim/_core*.so"
   grep -qx "./usr/$SITE/hicsim/__init__.py" "$WORK/files" || fail "no ./usr/$SITE/hicsim/__init__.py"
 fi
-for f in ./usr/share/doc/hic-sim/copyright ./usr/share/hic-sim/models/rp_arm.urdf \
+for f in ./usr/share/doc/hic-sim/copyright ./usr/share/doc/hic-sim/changelog.gz \
+         ./usr/share/lintian/overrides/hic-sim ./usr/share/hic-sim/models/rp_arm.urdf \
          ./usr/share/hic-sim/models/puma560.urdf ./usr/share/doc/hic-sim/python.md; do
   grep -qx -- "$f" "$WORK/files" || fail "not in the package: $f"
 done

@@ -3,7 +3,8 @@
 if(NOT HIC_SIM_PYTHON)
   return()
 endif()
-foreach(name scenario run duality analyze diff metrics_agree properties interrupt types sweep install)
+foreach(name scenario run duality analyze diff metrics_agree properties interrupt types sweep install
+             chain notebook_helpers notebook)
   add_test(NAME python.${name}
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py)

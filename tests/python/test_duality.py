@@ -1,21 +1,23 @@
-# hicsim.check_duality: the fields and values of `hic-sim check-duality --json`, both forms.
+# hicsim.check_duality: the fields and values of `hic-sim check-duality --json`, both forms
+# (the poles, complex arrays in Python, compared as the JSON's [re, im] pairs: the very numbers).
 import pytest
 
 import hicsim
 from conftest import SCENARIOS, cli, cli_json
+from hicsim.reports import to_json_ready
 
 SHIPPED = sorted(SCENARIOS.glob("*.json"))
 
 
 @pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.stem)
 def test_scenario_form_equals_the_cli(path):
-    assert hicsim.check_duality(hicsim.Scenario.load(str(path))) == \
+    assert to_json_ready(hicsim.check_duality(hicsim.Scenario.load(str(path)))) == \
         cli_json("check-duality", path, "--json")
 
 
 def test_scenario_with_params_equals_the_cli_with_param(scenario_path):
     s = hicsim.Scenario.load(scenario_path("peg_in_hole")).with_params(Bf=300)
-    assert hicsim.check_duality(s) == \
+    assert to_json_ready(hicsim.check_duality(s)) == \
         cli_json("check-duality", scenario_path("peg_in_hole"), "--param", "Bf=300", "--json")
 
 
@@ -30,7 +32,7 @@ def test_pair_form_equals_the_cli(env, manipulator, mode, params):
     expected = cli_json("check-duality", "--env", env, "--manipulator", manipulator,
                         "--mode", mode, *cli_params, "--json")
     got = hicsim.check_duality(env=env, manipulator=manipulator, mode=mode, params=params)
-    assert got == expected
+    assert to_json_ready(got) == expected
     assert isinstance(got["ok"], bool)
 
 

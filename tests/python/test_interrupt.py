@@ -145,3 +145,31 @@ def test_allow_long_starts_a_run_above_the_limits(scenario_path):
     with pytest.raises(KeyboardInterrupt) as caught:
         hicsim.run(long_scenario(scenario_path, 1e9), allow_long=True)
     assert caught.value.partial_result.outcome == "interrupted"
+
+
+def test_ctrl_c_stops_an_analysis_within_the_limit(scenario_path):
+    # peg_in_hole_3d: 18 stage axes; 2e6 frequencies take about a minute (40 us a point),
+    # so only the signal ends it in time.
+    s = hicsim.Scenario.load(scenario_path("peg_in_hole_3d"))
+    omega = np.geomspace(0.1, 1e4, 2_000_000)
+    sent = interrupt_after(0.3)
+    start = time.perf_counter()
+    with pytest.raises(KeyboardInterrupt) as caught:
+        hicsim.analyze(s, omega=omega)
+    latency = time.perf_counter() - sent[0]
+    print(f"analyze: signal to KeyboardInterrupt: {latency * 1e3:.1f} ms "
+          f"({time.perf_counter() - start:.2f} s after the start)")
+    assert latency < LATENCY_LIMIT
+    assert caught.value.partial_result is None  # stated in hicsim.analyze's docstring
+    assert hicsim.analyze(s, points=50)["ok"]  # and the module is fine afterwards
+
+
+def test_an_analysis_in_pieces_equals_one_piece(scenario_path):
+    # The frequency responses are evaluated 64 frequencies at a time (so that the signal is
+    # polled): the values are those of the CLI's one pass (analyze --csv's columns).
+    s = hicsim.Scenario.load(scenario_path("peg_in_hole"))
+    r = hicsim.analyze(s, points=200)
+    for k in (1, 63, 64, 65, 130):
+        part = hicsim.analyze(s, omega=r["frequency_response"]["omega"][:k])
+        for name, values in part["frequency_response"]["curves"].items():
+            np.testing.assert_array_equal(values, r["frequency_response"]["curves"][name][:k])

@@ -83,7 +83,10 @@ def test_pickle_and_copy_keep_everything(scenario_path):
             np.testing.assert_array_equal(q.trace[name], r.trace[name])
     report = hicsim.analyze(r.scenario, points=20)
     assert pickle.loads(pickle.dumps(report))["ok"] == report["ok"]
-    assert copy.deepcopy(hicsim.check_duality(r.scenario)) == hicsim.check_duality(r.scenario)
+    duality = hicsim.check_duality(r.scenario)
+    copied = copy.deepcopy(duality)
+    assert type(copied) is hicsim.DualityReport
+    assert hicsim.reports.to_json_ready(copied) == hicsim.reports.to_json_ready(duality)
 
 
 def _run_in_a_process(s):
