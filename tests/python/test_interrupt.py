@@ -173,3 +173,20 @@ def test_an_analysis_in_pieces_equals_one_piece(scenario_path):
         part = hicsim.analyze(s, omega=r["frequency_response"]["omega"][:k])
         for name, values in part["frequency_response"]["curves"].items():
             np.testing.assert_array_equal(values, r["frequency_response"]["curves"][name][:k])
+
+
+def test_ctrl_c_stops_an_analysis_between_two_axes(scenario_path):
+    # 3000 stages of Fig. 5: the analysis of the axes alone (the stability-edge searches) takes
+    # about 5 s, with 2 frequencies; the stop comes between two axes (AnalysisReport::interrupted).
+    d = hicsim.Scenario.load(scenario_path("fig5_resistive_position")).to_dict()
+    d["stages"] = [dict(d["stages"][0], name=f"move{k}") for k in range(3000)]
+    s = hicsim.Scenario.from_dict(d)
+    sent = interrupt_after(0.3)
+    start = time.perf_counter()
+    with pytest.raises(KeyboardInterrupt) as caught:
+        hicsim.analyze(s, points=2)
+    latency = time.perf_counter() - sent[0]
+    print(f"analyze (axes): signal to KeyboardInterrupt: {latency * 1e3:.1f} ms "
+          f"({time.perf_counter() - start:.2f} s after the start)")
+    assert latency < LATENCY_LIMIT
+    assert caught.value.partial_result is None
