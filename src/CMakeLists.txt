@@ -11,6 +11,7 @@
 # io        scenario loading and schema validation, trace writing and reading
 # analysis  trace comparison, frequency responses, sampled-data stability
 # sweep     parameter studies: sweep files, variants, threaded runs, shards, Slurm scripts
+# impedance_design  impedance parameters over environment ranges (`hic-sim design`)
 # cli       the hic-sim executable: one file per subcommand, no physics
 configure_file(common/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/hic/version.h @ONLY)
 
@@ -28,7 +29,8 @@ function(hic_add_layer name)
   target_link_libraries(hic_${name} PUBLIC hic_common)
 endfunction()
 
-foreach(layer algebra model expr scenario design plants control engine io analysis sweep)
+foreach(layer algebra model expr scenario design plants control engine io analysis sweep
+              impedance_design)
   hic_add_layer(${layer})
   add_subdirectory(${layer})
 endforeach()
@@ -37,6 +39,6 @@ add_library(hic_core INTERFACE)
 add_library(hic::core ALIAS hic_core)
 target_link_libraries(hic_core INTERFACE hic_algebra hic_model hic_expr hic_scenario hic_design
                                          hic_plants hic_control hic_engine
-                                         hic_io hic_analysis hic_sweep)
+                                         hic_io hic_analysis hic_sweep hic_impedance_design)
 
 add_subdirectory(cli)

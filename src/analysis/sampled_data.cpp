@@ -35,8 +35,9 @@ Signal operator*(double k, const Signal& a) {
 struct Layout {
   int np = 0;  // plant states: x, v, Zr states
   int nr = 0;  // rest-filter states
+  int nd = 0;  // loop delay: the actuations computed at k-1 .. k-nd, newest first
   int nu = 0;  // 1 when u_{k-1} is a state (Me != 0)
-  int n() const { return np + nr + nu; }
+  int n() const { return np + nr + nd + nu; }
 };
 
 Signal unit_state(const Layout& l, int index) {
@@ -94,6 +95,7 @@ SampledLoop build_sampled_loop(const SampledPort& port) {
   Layout l;
   l.np = plant.order();
   l.nr = rest.order();
+  l.nd = port.delay_samples;
   l.nu = env.Me != 0.0 ? 1 : 0;
   const int n = l.n();
   const double m_r = port.robot_mass;
@@ -128,16 +130,26 @@ SampledLoop build_sampled_loop(const SampledPort& port) {
   loop.Phi = Eigen::MatrixXd::Zero(n, n);
   loop.Gamma = Eigen::MatrixXd::Zero(n, 4);
   loop.Phi.topLeftCorner(l.np, l.np) = plant.A;
-  loop.Phi.topRows(l.np) += plant.B * U.state;
-  loop.Gamma.topRows(l.np) = plant.B * U.input;
+  // The actuation held over [t_k, t_k+1]: u_k, or with a delay of nd samples u_{k-nd}.
+  const int oldest = l.np + l.nr + l.nd - 1;
+  Signal applied = U;
+  if (l.nd > 0) applied = unit_state(l, oldest);
+  loop.Phi.topRows(l.np) += plant.B * applied.state;
+  loop.Gamma.topRows(l.np) = plant.B * applied.input;
   if (l.nr > 0) {
     loop.Phi.block(l.np, l.np, l.nr, l.nr) = rest.A;
     loop.Phi.middleRows(l.np, l.nr) += rest.B * Eq.state;
     loop.Gamma.middleRows(l.np, l.nr) = rest.B * Eq.input;
   }
+  if (l.nd > 0) {
+    const int first = l.np + l.nr;
+    loop.Phi.row(first) = U.state;
+    loop.Gamma.row(first) = U.input;
+    for (int j = 1; j < l.nd; ++j) loop.Phi(first + j, first + j - 1) = 1.0;
+  }
   if (l.nu) {
-    loop.Phi.row(n - 1) = U.state;
-    loop.Gamma.row(n - 1) = U.input;
+    loop.Phi.row(n - 1) = applied.state;
+    loop.Gamma.row(n - 1) = applied.input;
   }
   loop.Cv = V.state;
   loop.CF = F.state;

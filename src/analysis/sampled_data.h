@@ -5,7 +5,8 @@
 // x, v, F sampled at t_k under the held u_{k-1}; the outer loop realised exactly as
 // sim/zrem_realization.h does (M, K0 on position, the discrete `rest` filter); the inner loop
 // u_k = m_r a_k + F_k (eq. 3). The discrete closed loop is xi_{k+1} = Phi xi_k + Gamma w_k with
-// xi = [x, v, Zr states, rest-filter states, u_{k-1} (only when Me != 0)] and commands
+// xi = [x, v, Zr states, rest-filter states, delayed actuations (design studies only),
+// u_{k-1} (only when Me != 0)] and commands
 // w = [x_m, v_m, dv_m/dt, F_m].
 #include <complex>
 #include <optional>
@@ -40,6 +41,9 @@ struct SampledPort {
   double sample_rate = 1000.0;  // Hz
   scenario::ControllerSpec::Discretization method =
       scenario::ControllerSpec::Discretization::Tustin;
+  // Whole samples between a measurement and the actuation it computes (design studies,
+  // docs/design.md; the simulator itself acts at once: 0). Each adds one state u_{k-j}.
+  int delay_samples = 0;
 };
 
 // Indices of the command inputs (columns of Gamma).

@@ -10,6 +10,7 @@ add_executable(hic-sim
   inputs.cpp
   common_options.cpp
   cmd_sweep.cpp
+  cmd_design.cpp
 )
 target_link_libraries(hic-sim PRIVATE hic_core CLI11::CLI11)
 install(TARGETS hic-sim RUNTIME DESTINATION bin)

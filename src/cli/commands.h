@@ -12,4 +12,5 @@ void setup_diff(CLI::App& app, int& exit_code);
 void setup_analyze(CLI::App& app, int& exit_code);
 void setup_plot(CLI::App& app, int& exit_code);
 void setup_sweep(CLI::App& app, int& exit_code);
+void setup_design(CLI::App& app, int& exit_code);
 }  // namespace hic::cli

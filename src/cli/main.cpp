@@ -69,6 +69,7 @@ int main(int argc, char** argv) {
   hic::cli::setup_analyze(app, exit_code);
   hic::cli::setup_plot(app, exit_code);
   hic::cli::setup_sweep(app, exit_code);
+  hic::cli::setup_design(app, exit_code);
   prepare_subcommands(app);
 
   try {

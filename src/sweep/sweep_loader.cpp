@@ -15,6 +15,7 @@
 #include "io/scenario_loader.h"
 #include "scenario/scenario.h"
 #include "sweep/fingerprint.h"
+#include "sweep/grid_spacing.h"
 
 namespace hic::sweep {
 
@@ -89,32 +90,6 @@ std::vector<BaseScenario> read_bases(const JsonObject& top, const std::string& b
     }
   }
   return bases;
-}
-
-// numpy.linspace(low, high, n), operation for operation (numpy/core/function_base.py), so
-// that a grid equals numpy's bit for bit: k * step + low, with step = (high - low) / (n - 1)
-// (k / (n - 1) * (high - low) when that step underflows to 0).
-std::vector<double> linear_grid(double low, double high, std::int64_t n) {
-  std::vector<double> values(static_cast<std::size_t>(n), low);
-  if (n == 1) return values;
-  const double delta = high - low;
-  const double div = static_cast<double>(n - 1);
-  const double step = delta / div;
-  for (std::int64_t k = 0; k < n; ++k) {
-    const double scaled = step == 0.0 ? static_cast<double>(k) / div * delta
-                                      : static_cast<double>(k) * step;
-    values[static_cast<std::size_t>(k)] = scaled + low;
-  }
-  return values;
-}
-
-// numpy.geomspace(low, high, n) for low, high > 0: 10 ** linspace(log10 low, log10 high, n).
-// Bit for bit where numpy uses the C library's log10 and pow (not its AVX-512 SVML loops,
-// which differ in the last bit; docs/sweep.md).
-std::vector<double> geometric_grid(double low, double high, std::int64_t n) {
-  std::vector<double> values = linear_grid(std::log10(low), std::log10(high), n);
-  for (double& v : values) v = std::pow(10.0, v);
-  return values;
 }
 
 // [low, high, n] of linspace / logspace.
@@ -318,6 +293,33 @@ void check_sweep_name(const JsonReader& reader, const std::string& name, const s
 }
 
 }  // namespace
+
+// numpy.linspace(low, high, n), operation for operation (numpy/core/function_base.py), so
+// that a grid equals numpy's bit for bit: k * step + low, with step = (high - low) / (n - 1)
+// (k / (n - 1) * (high - low) when that step underflows to 0).
+std::vector<double> linear_grid(double low, double high, std::int64_t n) {
+  std::vector<double> values(static_cast<std::size_t>(n), low);
+  if (n == 1) return values;
+  const double delta = high - low;
+  const double div = static_cast<double>(n - 1);
+  const double step = delta / div;
+  for (std::int64_t k = 0; k < n; ++k) {
+    const double scaled = step == 0.0 ? static_cast<double>(k) / div * delta
+                                      : static_cast<double>(k) * step;
+    values[static_cast<std::size_t>(k)] = scaled + low;
+  }
+  return values;
+}
+
+// numpy.geomspace(low, high, n) for low, high > 0: 10 ** linspace(log10 low, log10 high, n).
+// Bit for bit where numpy uses the C library's log10 and pow (not its AVX-512 SVML loops,
+// which differ in the last bit; docs/sweep.md).
+std::vector<double> geometric_grid(double low, double high, std::int64_t n) {
+  std::vector<double> values = linear_grid(std::log10(low), std::log10(high), n);
+  for (double& v : values) v = std::pow(10.0, v);
+  return values;
+}
+
 
 std::int64_t count_variants(const SweepSpec& spec) {
   std::vector<std::pair<std::int64_t, std::string>> factors;  // count, what

@@ -1,0 +1,19 @@
+# Impedance design over environment ranges (docs/design.md): design files, the constraints of
+# each candidate, the threaded grid search, the chart, the verification by simulation.
+target_link_libraries(hic_impedance_design PUBLIC hic_analysis hic_engine hic_io hic_sweep
+                                                  hic_algebra hic_scenario hic_design)
+target_sources(hic_impedance_design PRIVATE
+  design_loader.cpp
+  environment_cases.cpp
+  passivity.cpp
+  step_prediction.cpp
+  candidate_evaluation.cpp
+  design_grid.cpp
+  contour.cpp
+  design_chart.cpp
+  design_scenario.cpp
+  design_verification.cpp
+  design_study.cpp
+)
+find_package(Threads REQUIRED)
+target_link_libraries(hic_impedance_design PUBLIC Threads::Threads)

@@ -1,0 +1,150 @@
+#include "impedance_design/candidate_evaluation.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "algebra/duality.h"
+#include "algebra/impedance_parser.h"
+#include "design/zrem_realization.h"
+#include "engine/model.h"
+#include "engine/stage_metrics.h"
+#include "impedance_design/passivity.h"
+
+namespace hic::impedance_design {
+
+double settling_estimate(double spectral_radius, double T) {
+  if (!(spectral_radius < 1.0)) return std::numeric_limits<double>::infinity();
+  if (spectral_radius <= 0.0) return 0.0;
+  // |z|^k = band  ->  k = ln(band) / ln(rho)
+  return std::log(sim::kSettlingBand) / std::log(spectral_radius) * T;
+}
+
+CandidateEvaluator::CandidateEvaluator(const DesignSpec& spec)
+    : spec_(&spec), environments_(environment_cases(spec)) {
+  const auto model = engine::compile(spec.base);
+  for (const auto& p : analysis::scenario_ports(*model)) {
+    if (p.stage == spec.stage && p.axis == spec.axis) port_ = p.port;
+  }
+  port_.sample_rate = spec.sample_rate;
+  port_.delay_samples = spec.delay_samples;
+}
+
+Rational CandidateEvaluator::manipulator(double x, double y) const {
+  scenario::ParameterMap params = spec_->base.parameters;
+  params[spec_->free[0].name] = x;
+  params[spec_->free[1].name] = y;
+  return parse_impedance(port_.zm_text, params);
+}
+
+bool CandidateEvaluator::needs_step() const {
+  const Constraints& c = spec_->constraints;
+  return c.max_overshoot_percent || c.max_settling_time || c.max_peak_force ||
+         spec_->objective == Objective::SettlingTime;
+}
+
+PairResult CandidateEvaluator::evaluate_pair(const analysis::SampledPort& port,
+                                             bool detailed) const {
+  const Constraints& c = spec_->constraints;
+  PairResult r;
+  // The reasons are built in detailed mode only: strings for 10^5 grid cells cost more than
+  // the checks.
+  auto fail = [&](const auto& why) {
+    if (r.reason.empty()) r.reason = detailed ? std::string(why()) : std::string("x");
+  };
+  const DualityResult d = check_duality(port.Ze, port.Zm, port.mode);
+  r.dual = d.dual;
+  r.realizable = d.realizable;
+  r.continuous_stable = d.closed_loop_stable;
+  r.steady_state_error = d.steady_state_error;
+  if (c.duality && !d.ok()) fail([&] { return d.reason; });
+  if (!d.realizable) {
+    fail([&] { return d.realizability_reason; });
+    return r;
+  }
+  const analysis::SampledDataResult s = analysis::sampled_data_stability(port);
+  r.sampled_ok = s.ok();
+  r.spectral_radius = s.spectral_radius;
+  if (!s.ok()) fail([&] { return s.message; });
+  if (s.ok() && s.spectral_radius > 1.0 - c.radius_margin)
+    fail([&] {
+      return "spectral radius " + std::to_string(s.spectral_radius) + " > 1 - delta = " +
+             std::to_string(1.0 - c.radius_margin);
+    });
+  if (c.max_steady_state_error &&
+      !(d.steady_state_error &&
+        std::abs(*d.steady_state_error) * spec_->step <= *c.max_steady_state_error))
+    fail([] { return "steady-state error above the bound"; });
+  if (s.ok() && (detailed || (needs_step() && r.reason.empty()))) {
+    r.step = predict_step(analysis::build_sampled_loop(port), port.mode,
+                          step_horizon(s.spectral_radius));
+    if (c.max_overshoot_percent && r.step->overshoot_percent > *c.max_overshoot_percent)
+      fail([] { return "overshoot above the bound"; });
+    if (c.max_settling_time &&
+        !(r.step->settling_time && *r.step->settling_time <= *c.max_settling_time))
+      fail([] { return "settling time above the bound"; });
+    if (c.max_peak_force && r.step->peak_force * spec_->step > *c.max_peak_force)
+      fail([] { return "peak force above the bound"; });
+  }
+  r.feasible = r.reason.empty();
+  if (!detailed) r.reason.clear();
+  return r;
+}
+
+CandidateResult CandidateEvaluator::evaluate(double x, double y, bool detailed) const {
+  CandidateResult out;
+  out.values = {x, y};
+  analysis::SampledPort port = port_;
+  port.Zm = manipulator(x, y);
+  const Constraints& c = spec_->constraints;
+  const double T = 1.0 / spec_->sample_rate;
+  if (c.show_passivity) {
+    try {
+      const sim::ZremRealization r =
+          sim::realize_zrem(port.Zm, port.zm_text, T, port.method, port.pointer);
+      out.required_damping = required_damping(controller_port_law(r, port.robot_mass, T,
+                                                                  spec_->delay_samples), T);
+      out.passivity_margin = c.robot_damping - out.required_damping;
+    } catch (const InputError&) {
+      // Not realisable: the pairs say so.
+    }
+  }
+  out.feasible = true;
+  out.worst_radius = 0.0;
+  double worst_value = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < environments_.size(); ++i) {
+    port.Ze = environments_[i].Ze;
+    PairResult p = evaluate_pair(port, detailed);
+    out.feasible = out.feasible && p.feasible;
+    out.worst_radius = std::isnan(p.spectral_radius) ? std::numeric_limits<double>::infinity()
+                                                     : std::max(out.worst_radius, p.spectral_radius);
+    double value = kNaN;
+    if (spec_->objective == Objective::SettlingEstimate) {
+      value = settling_estimate(p.spectral_radius, T);
+    } else if (spec_->objective == Objective::SettlingTime) {
+      value = p.step && p.step->settling_time ? *p.step->settling_time
+                                              : std::numeric_limits<double>::infinity();
+    }
+    if (!(value <= worst_value)) {  // NaN-safe: the first environment always sets it
+      worst_value = value;
+      out.worst = static_cast<int>(i);
+    }
+    out.pairs.push_back(std::move(p));
+  }
+  if (c.passivity && !(out.passivity_margin >= 0.0)) out.feasible = false;
+  if (spec_->objective == Objective::PassivityMargin) {
+    out.objective = out.passivity_margin;
+    out.worst = 0;
+  } else {
+    out.objective = worst_value;
+  }
+  return out;
+}
+
+bool CandidateEvaluator::better(const CandidateResult& a, const CandidateResult& b) const {
+  if (std::isnan(a.objective)) return false;
+  if (std::isnan(b.objective)) return true;
+  return spec_->objective == Objective::PassivityMargin ? a.objective > b.objective
+                                                        : a.objective < b.objective;
+}
+
+}  // namespace hic::impedance_design

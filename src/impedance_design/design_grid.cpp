@@ -1,0 +1,53 @@
+#include "impedance_design/design_grid.h"
+
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "impedance_design/environment_cases.h"
+
+namespace hic::impedance_design {
+
+DesignGrid run_grid(const CandidateEvaluator& evaluator, int threads) {
+  const auto start = std::chrono::steady_clock::now();
+  const DesignSpec& spec = evaluator.spec();
+  DesignGrid grid;
+  grid.x = range_values(spec.free[0], false);
+  grid.y = range_values(spec.free[1], false);
+  const std::size_t nx = grid.x.size(), total = nx * grid.y.size();
+  grid.cells.resize(total);
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  auto work = [&] {
+    try {
+      for (std::size_t k; (k = next.fetch_add(1)) < total;) {
+        grid.cells[k] = evaluator.evaluate(grid.x[k % nx], grid.y[k / nx]);
+      }
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(error_mutex);
+      if (!error) error = std::current_exception();
+      next = total;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  // The pick is sequential over the index: deterministic.
+  for (std::size_t k = 0; k < total; ++k) {
+    const CandidateResult& c = grid.cells[k];
+    if (!c.feasible) continue;
+    ++grid.feasible;
+    if (!grid.best || evaluator.better(c, grid.cells[*grid.best])) grid.best = k;
+  }
+  grid.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return grid;
+}
+
+}  // namespace hic::impedance_design
