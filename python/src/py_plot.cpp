@@ -13,6 +13,7 @@
 #include "analysis/plot.h"
 #include "analysis/plot_figures.h"
 #include "io/trace_reader.h"
+#include "scenario/plant_surface.h"
 #include "py_scenario.h"
 
 namespace py = pybind11;
@@ -83,13 +84,7 @@ py::dict figure_dict(const Figure& f) {
 
 std::optional<hic::scenario::SurfaceSpec> surface_of(const PyScenario* s) {
   if (s == nullptr) return std::nullopt;
-  struct Surface {
-    using Result = std::optional<hic::scenario::SurfaceSpec>;
-    Result operator()(const hic::scenario::PortPlant&) const { return std::nullopt; }
-    Result operator()(const hic::scenario::ArmPlant& arm) const { return arm.surface; }
-    Result operator()(const hic::scenario::SerialChainPlant& chain) const { return chain.surface; }
-  };
-  return std::visit(Surface{}, s->model->plant);
+  return hic::scenario::surface_of(s->model->plant);
 }
 
 }  // namespace

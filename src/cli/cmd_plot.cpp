@@ -21,6 +21,7 @@
 #include "cli/guarded.h"
 #include "cli/inputs.h"
 #include "common/error.h"
+#include "scenario/plant_surface.h"
 
 namespace hic::cli {
 namespace {
@@ -46,15 +47,7 @@ struct PlotCliOptions {
 
 // The surface of Fig. 11: from --scenario, else the built-in peg-in-the-hole scenario.
 std::optional<scenario::SurfaceSpec> surface_of(const PlotCliOptions& cli) {
-  const scenario::Scenario s = load_scenario_arg(cli.scenario);
-  struct Surface {
-    using Result = std::optional<scenario::SurfaceSpec>;
-    Result operator()(const scenario::PortPlant&) const { return std::nullopt; }
-    Result operator()(const scenario::ArmPlant& arm) const { return arm.surface; }
-    Result operator()(const scenario::SerialChainPlant& chain) const { return chain.surface; }
-    Result operator()(const scenario::ExtensionPlant&) const { return std::nullopt; }
-  };
-  return std::visit(Surface{}, s.plant);
+  return scenario::surface_of(load_scenario_arg(cli.scenario).plant);
 }
 
 analysis::Figure make_figure(const PlotCliOptions& cli) {

@@ -64,17 +64,6 @@ void write_summary(const RunOptions& o, const sim::RunSummary& summary,
   }
 }
 
-class WriterSink final : public sim::TraceSink {
- public:
-  explicit WriterSink(io::TraceWriter& writer) : writer_(writer) {}
-  void row(double t, std::string_view stage, const double* values) override {
-    writer_.row(t, stage, values);
-  }
-
- private:
-  io::TraceWriter& writer_;
-};
-
 // A write error (disk full, EFBIG under ulimit -f) in the middle of the run: keep the rows
 // written so far as FILE.incomplete and say so in the message (exit 3).
 [[noreturn]] void fail_writing(io::TraceWriter& writer, const IoError& error) {
@@ -111,7 +100,6 @@ int run_scenario(const RunOptions& o) {
 
   io::RunContext context = pipeline.context();
   std::optional<io::TraceWriter> writer;
-  std::optional<WriterSink> sink;
   if (!o.no_trace) {
     std::vector<std::string> inputs;  // never overwritten by the trace
     if (!o.scenario.empty() && o.scenario != "-") inputs.push_back(o.scenario);
@@ -122,11 +110,10 @@ int run_scenario(const RunOptions& o) {
     for (const auto& stale : writer->removed_stale()) {
       std::cerr << "hic-sim: removed '" << stale << "', left by a run that was killed\n";
     }
-    sink.emplace(*writer);
   }
   std::optional<sim::RunSummary> result;
   try {
-    result = pipeline.run(sink ? &*sink : nullptr, every);
+    result = pipeline.run(writer ? &*writer : nullptr, every);
     if (writer && result->outcome.complete()) writer->finish();
     if (writer && !result->outcome.complete()) writer->finish_incomplete();
   } catch (const IoError& e) {

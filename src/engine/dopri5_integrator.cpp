@@ -51,7 +51,7 @@ Dopri5Integrator::Dopri5Integrator(const Plant& plant, const scenario::SolverSpe
   for (auto& k : k_) k.resize(n);
   for (auto& r : rcont_) r.resize(n);
   totals_.method = method();
-  arm_roots();
+  roots_.arm(plant_, t_, y_.data());
 }
 
 void Dopri5Integrator::rhs(double t, const double* y, double* out) {
@@ -60,20 +60,6 @@ void Dopri5Integrator::rhs(double t, const double* y, double* out) {
     // Outside the model's domain: poison the stage so the step is rejected.
     std::fill(out, out + n_, std::nan(""));
   }
-}
-
-// The root functions of the mode at the current point; those positive are watched.
-void Dopri5Integrator::arm_roots() {
-  root_count_ = plant_.root_count();
-  const auto m = static_cast<std::size_t>(root_count_);
-  g0_.assign(m, 0.0);
-  g1_.assign(m, 0.0);
-  gm_.assign(m, 0.0);
-  active_.assign(m, 0);
-  directions_.assign(std::max<std::size_t>(m, 1), 0);
-  if (m == 0) return;
-  plant_.roots(t_, y_.data(), g0_.data());
-  for (std::size_t i = 0; i < m; ++i) active_[i] = g0_[i] > 0.0;
 }
 
 void Dopri5Integrator::sample(double) {
@@ -85,7 +71,7 @@ void Dopri5Integrator::restart(double t, const double* y) {
   t_ = t;
   std::copy(y, y + n_, y_.data());
   k1_valid_ = false;
-  arm_roots();
+  roots_.arm(plant_, t_, y_.data());
   ++totals_.restarts;
 }
 
@@ -139,11 +125,7 @@ void Dopri5Integrator::dense(double theta, double* out) const {
 }
 
 bool Dopri5Integrator::locate_root(double h, double& theta_root) {
-  const auto m = static_cast<std::size_t>(root_count_);
-  plant_.roots(t_ + h, y1_.data(), g1_.data());
-  bool any = false;
-  for (std::size_t i = 0; i < m; ++i) any = any || (active_[i] && g1_[i] <= 0.0);
-  if (!any) return false;
+  if (!roots_.crossed(plant_, t_ + h, y1_.data())) return false;
   // The step's dense output (Hairer's rcont).
   for (int i = 0; i < n_; ++i) {
     const double ydiff = y1_[i] - y_[i];
@@ -155,10 +137,9 @@ bool Dopri5Integrator::locate_root(double h, double& theta_root) {
     rcont_[4][i] = h * (d1 * k_[0][i] + d3 * k_[2][i] + d4 * k_[3][i] + d5 * k_[4][i] +
                         d6 * k_[5][i] + d7 * k_[6][i]);
   }
-  const RootBracket bracket{root_count_, active_.data(), g0_.data(), g1_.data()};
   theta_root = earliest_root(
-      plant_, t_, h, bracket, kRootTime / h, [this](double theta, double* y) { dense(theta, y); },
-      tmp_.data(), gm_.data());
+      plant_, t_, h, roots_.bracket(), kRootTime / h,
+      [this](double theta, double* y) { dense(theta, y); }, tmp_.data(), roots_.work());
   return true;
 }
 
@@ -203,15 +184,10 @@ Dopri5Integrator::Reached Dopri5Integrator::advance(double t_stop) {
       }  // a sliver (< h_/10) before a stop or breakpoint says nothing reliable: keep h_
     }
     double theta = 1.0;
-    if (root_count_ > 0 && locate_root(h, theta)) {
+    if (roots_.count() > 0 && locate_root(h, theta)) {
       dense(theta, y_.data());
       t_ = theta >= 1.0 ? (last ? t_stop : t_ + h) : t_ + theta * h;
-      plant_.roots(t_, y_.data(), g1_.data());
-      for (int i = 0; i < root_count_; ++i) {
-        directions_[static_cast<std::size_t>(i)] =
-            active_[static_cast<std::size_t>(i)] && g1_[static_cast<std::size_t>(i)] <= 0.0 ? -1
-                                                                                              : 0;
-      }
+      roots_.located(plant_, t_, y_.data());
       k1_valid_ = false;
       ++totals_.root_returns;
       return {t_, true};
@@ -219,13 +195,7 @@ Dopri5Integrator::Reached Dopri5Integrator::advance(double t_stop) {
     std::swap(y_, y1_);
     std::swap(k_[0], k_[6]);  // first same as last
     t_ = last ? t_stop : t_ + h;
-    if (root_count_ > 0) {
-      std::swap(g0_, g1_);
-      for (int i = 0; i < root_count_; ++i) {
-        auto k = static_cast<std::size_t>(i);
-        if (!active_[k] && g0_[k] > 0.0) active_[k] = 1;
-      }
-    }
+    if (roots_.count() > 0) roots_.accept();
   }
   return {t_stop, false};
 }

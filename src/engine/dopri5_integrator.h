@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "engine/integrator.h"
+#include "engine/root_search.h"
 #include "plants/plant.h"
 #include "scenario/scenario.h"
 
@@ -41,7 +42,7 @@ class Dopri5Integrator final : public Integrator {
   const double* state() const override { return y_.data(); }
   double* state() override { return y_.data(); }
   double time() const override { return t_; }
-  const int* root_directions() const override { return directions_.data(); }
+  const int* root_directions() const override { return roots_.directions(); }
   SolverStats stats() const override { return totals_; }
 
  private:
@@ -52,7 +53,6 @@ class Dopri5Integrator final : public Integrator {
   void dense(double theta, double* out) const;  // y at t_ + theta h_taken_ (after attempt)
   // After an accepted step to t_ + h: the first root crossed, located; false when none.
   bool locate_root(double h, double& theta);
-  void arm_roots();
 
   const Plant& plant_;
   double rtol_, atol_, max_step_;
@@ -64,10 +64,7 @@ class Dopri5Integrator final : public Integrator {
   std::vector<double> k_[7];
   std::vector<double> rcont_[5];
   bool k1_valid_ = false;  // k_[0] = f(t_, y_) under the held actuation
-  int root_count_ = 0;
-  std::vector<double> g0_, g1_, gm_;
-  std::vector<char> active_;
-  std::vector<int> directions_;
+  RootWatch roots_;
   SolverStats totals_;
 };
 

@@ -27,7 +27,7 @@ Rk4Integrator::Rk4Integrator(const Plant& plant, const scenario::SolverSpec& spe
   f1_.resize(n);
   for (auto& k : k_) k.resize(n);
   totals_.method = method();
-  arm_roots();
+  roots_.arm(plant_, t_, y_.data());
 }
 
 void Rk4Integrator::rhs(double t, const double* y, double* out) {
@@ -38,19 +38,6 @@ void Rk4Integrator::rhs(double t, const double* y, double* out) {
   }
 }
 
-void Rk4Integrator::arm_roots() {
-  root_count_ = plant_.root_count();
-  const auto m = static_cast<std::size_t>(root_count_);
-  g0_.assign(m, 0.0);
-  g1_.assign(m, 0.0);
-  gm_.assign(m, 0.0);
-  active_.assign(m, 0);
-  directions_.assign(std::max<std::size_t>(m, 1), 0);
-  if (m == 0) return;
-  plant_.roots(t_, y_.data(), g0_.data());
-  for (std::size_t i = 0; i < m; ++i) active_[i] = g0_[i] > 0.0;
-}
-
 void Rk4Integrator::sample(double) {
   h_ = 0.0;  // a new interval: its first advance cuts it into substeps_
   ++totals_.restarts;
@@ -59,7 +46,7 @@ void Rk4Integrator::sample(double) {
 void Rk4Integrator::restart(double t, const double* y) {
   t_ = t;
   std::copy(y, y + n_, y_.data());
-  arm_roots();
+  roots_.arm(plant_, t_, y_.data());
   ++totals_.restarts;
 }
 
@@ -91,18 +78,11 @@ void Rk4Integrator::hermite(double h, double theta, double* out) const {
 }
 
 bool Rk4Integrator::locate_root(double h, double& theta) {
-  plant_.roots(t_ + h, y1_.data(), g1_.data());
-  bool any = false;
-  for (int i = 0; i < root_count_; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    any = any || (active_[k] && g1_[k] <= 0.0);
-  }
-  if (!any) return false;
+  if (!roots_.crossed(plant_, t_ + h, y1_.data())) return false;
   rhs(t_ + h, y1_.data(), f1_.data());
-  const RootBracket bracket{root_count_, active_.data(), g0_.data(), g1_.data()};
   theta = earliest_root(
-      plant_, t_, h, bracket, kRootTime / h,
-      [this, h](double th, double* y) { hermite(h, th, y); }, tmp_.data(), gm_.data());
+      plant_, t_, h, roots_.bracket(), kRootTime / h,
+      [this, h](double th, double* y) { hermite(h, th, y); }, tmp_.data(), roots_.work());
   return true;
 }
 
@@ -122,27 +102,17 @@ Rk4Integrator::Reached Rk4Integrator::advance(double t_stop) {
     if (last) h = remaining;
     step(h);
     double theta = 1.0;
-    if (root_count_ > 0 && locate_root(h, theta)) {
+    if (roots_.count() > 0 && locate_root(h, theta)) {
       hermite(h, theta, tmp_.data());
       std::copy(tmp_.begin(), tmp_.end(), y_.begin());
       t_ = theta >= 1.0 ? (last ? t_stop : t_ + h) : t_ + theta * h;
-      plant_.roots(t_, y_.data(), g1_.data());
-      for (int i = 0; i < root_count_; ++i) {
-        const auto k = static_cast<std::size_t>(i);
-        directions_[k] = active_[k] && g1_[k] <= 0.0 ? -1 : 0;
-      }
+      roots_.located(plant_, t_, y_.data());
       ++totals_.root_returns;
       return {t_, true};
     }
     std::swap(y_, y1_);
     t_ = last ? t_stop : t_ + h;
-    if (root_count_ > 0) {
-      std::swap(g0_, g1_);
-      for (int i = 0; i < root_count_; ++i) {
-        const auto k = static_cast<std::size_t>(i);
-        if (!active_[k] && g0_[k] > 0.0) active_[k] = 1;
-      }
-    }
+    if (roots_.count() > 0) roots_.accept();
   }
   return {t_stop, false};
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/integrator.h"
+#include "engine/root_search.h"
 #include "plants/plant.h"
 #include "scenario/scenario.h"
 
@@ -28,7 +29,7 @@ class Rk4Integrator final : public Integrator {
   const double* state() const override { return y_.data(); }
   double* state() override { return y_.data(); }
   double time() const override { return t_; }
-  const int* root_directions() const override { return directions_.data(); }
+  const int* root_directions() const override { return roots_.directions(); }
   SolverStats stats() const override { return totals_; }
 
  private:
@@ -36,7 +37,6 @@ class Rk4Integrator final : public Integrator {
   void step(double h);                             // (t_, y_) -> y1_, k_[0] = f(t_, y_)
   void hermite(double h, double theta, double* out) const;  // after step() and f1_
   bool locate_root(double h, double& theta);
-  void arm_roots();
 
   const Plant& plant_;
   int substeps_;
@@ -46,10 +46,7 @@ class Rk4Integrator final : public Integrator {
   double h_ = 0.0;  // this interval's step; 0: the next advance sets it
   std::vector<double> y_, y1_, tmp_, f1_;
   std::vector<double> k_[4];
-  int root_count_ = 0;
-  std::vector<double> g0_, g1_, gm_;
-  std::vector<char> active_;
-  std::vector<int> directions_;
+  RootWatch roots_;
   SolverStats totals_;
 };
 

@@ -7,6 +7,40 @@ namespace {
 constexpr int kMaxRootIterations = 200;
 }  // namespace
 
+void RootWatch::arm(const Plant& plant, double t, const double* y) {
+  count_ = plant.root_count();
+  const auto m = static_cast<std::size_t>(count_);
+  g0_.assign(m, 0.0);
+  g1_.assign(m, 0.0);
+  gm_.assign(m, 0.0);
+  active_.assign(m, 0);
+  directions_.assign(std::max<std::size_t>(m, 1), 0);
+  if (m == 0) return;
+  plant.roots(t, y, g0_.data());
+  for (std::size_t i = 0; i < m; ++i) active_[i] = g0_[i] > 0.0;
+}
+
+bool RootWatch::crossed(const Plant& plant, double t, const double* y) {
+  plant.roots(t, y, g1_.data());
+  bool any = false;
+  for (std::size_t i = 0; i < g1_.size(); ++i) any = any || (active_[i] && g1_[i] <= 0.0);
+  return any;
+}
+
+void RootWatch::located(const Plant& plant, double t, const double* y) {
+  plant.roots(t, y, g1_.data());
+  for (std::size_t i = 0; i < g1_.size(); ++i) {
+    directions_[i] = active_[i] && g1_[i] <= 0.0 ? -1 : 0;
+  }
+}
+
+void RootWatch::accept() {
+  std::swap(g0_, g1_);
+  for (std::size_t i = 0; i < g0_.size(); ++i) {
+    if (!active_[i] && g0_[i] > 0.0) active_[i] = 1;
+  }
+}
+
 double earliest_root(const Plant& plant, double t, double h, const RootBracket& bracket,
                      double width, const StepInterpolant& interpolant, double* tmp, double* gm) {
   double earliest = 1.0;

@@ -38,9 +38,11 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/trace_sink.h"
+
 namespace hic::io {
 
-class TraceWriter {
+class TraceWriter final : public sim::TraceSink {
  public:
   // Creates the temporary file (or opens the device) and writes the header. `columns` follow
   // t and stage; they must be non-empty, unique, free of ',' and line breaks, and not "t" or
@@ -54,11 +56,11 @@ class TraceWriter {
               const std::vector<std::string>& inputs = {}, std::size_t longest_stage = 0);
   TraceWriter(const TraceWriter&) = delete;
   TraceWriter& operator=(const TraceWriter&) = delete;
-  ~TraceWriter();
+  ~TraceWriter() override;
 
   // One row: t (s), the stage name, and columns().size() values from `values`. A stage name
   // with ',' or a line break throws hic::InputError.
-  void row(double t, std::string_view stage, const double* values);
+  void row(double t, std::string_view stage, const double* values) override;
 
   // Flushes, closes and renames the file onto path(). After an exception the writer is still
   // unfinished: the destructor (or finish_incomplete()) keeps the data as .incomplete.

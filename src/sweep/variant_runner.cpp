@@ -25,17 +25,6 @@ std::string status_word(const char* text) {
 }
 
 // A kept trace (the sweep's "trace": {"keep": true}).
-class TraceFileSink : public sim::TraceSink {
- public:
-  explicit TraceFileSink(io::TraceWriter& writer) : writer_(&writer) {}
-  void row(double t, std::string_view stage, const double* values) override {
-    writer_->row(t, stage, values);
-  }
-
- private:
-  io::TraceWriter* writer_;
-};
-
 std::string axis_name(const char* what, std::size_t i) { return what + std::to_string(i + 1); }
 
 // A variant is a run: the size limits of `hic-sim run` (io/run_size.h) hold for it too, so a
@@ -194,14 +183,12 @@ void VariantRunner::fill_run(const Variant& v, RowBuilder& row, const std::strin
   }
   check_run_size(*scenario, pipeline.trace_columns().size(), spec_->trace.every, !trace_dir.empty());
   std::unique_ptr<io::TraceWriter> trace;
-  std::unique_ptr<TraceFileSink> sink;
   if (!trace_dir.empty()) {
     trace = std::make_unique<io::TraceWriter>(
         (std::filesystem::path(trace_dir) / ("variant-" + std::to_string(v.index) + ".csv")).string(),
         pipeline.trace_columns());
-    sink = std::make_unique<TraceFileSink>(*trace);
   }
-  const sim::RunSummary summary = pipeline.run(sink.get(), spec_->trace.every);
+  const sim::RunSummary summary = pipeline.run(trace.get(), spec_->trace.every);
   if (trace) summary.outcome.complete() ? trace->finish() : trace->finish_incomplete();
 
   status = status_word(sim::to_string(summary.outcome.status));

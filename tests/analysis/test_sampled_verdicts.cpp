@@ -184,7 +184,7 @@ TEST(JointSpaceAnalysis, ComputedTorqueErrorLoopMatchesTheEquivalentPort) {
   for (double Kp : {100.0, 30000.0, 50000.0}) {
     const auto s = io::load_scenario(HIC_SOURCE_DIR "/scenarios/computed_torque_free_space.json",
                                      {{"Kp", Kp}});
-    const JointSpaceAnalysis j = analyze_joint_space(s);
+    const JointSpaceAnalysis j = analyze_joint_space(*engine::compile(s));
     ASSERT_EQ(j.joints.size(), 2u);
     ASSERT_TRUE(j.joints[0].sampled_spectral_radius.has_value());
     const auto r = sampled_data_stability(
@@ -199,7 +199,7 @@ TEST(JointSpaceAnalysis, ComputedTorqueErrorLoopMatchesTheEquivalentPort) {
 
 TEST(JointSpaceAnalysis, VsmfcReportsReferenceSlidingAndReaching) {
   const auto s = io::load_scenario(HIC_SOURCE_DIR "/scenarios/vsmfc_free_space.json");
-  const JointSpaceAnalysis j = analyze_joint_space(s);
+  const JointSpaceAnalysis j = analyze_joint_space(*engine::compile(s));
   EXPECT_EQ(j.controller, "vsmfc");
   ASSERT_EQ(j.joints.size(), 2u);
   // reference model wn = 10, zeta = 1: a double pole at -10; sliding s + c, c = 20
