@@ -21,25 +21,23 @@ namespace py = pybind11;
 namespace hicsim {
 namespace {
 
-// Keeps every row: times, stage codes (an index into `stages`) and the values column-major
-// once finished, so that each column becomes one contiguous numpy array.
+// Keeps every row: times, stage codes (an index into `stages`) and one vector per column, so
+// that each column becomes a numpy array that takes the vector over (no copy: an interrupted
+// run's partial result is ready as soon as the run stops).
 class MemorySink final : public hic::sim::TraceSink {
  public:
-  explicit MemorySink(std::size_t columns) : columns_(columns) {}
+  explicit MemorySink(std::size_t columns) : values_(columns) {}
 
   void row(double t, std::string_view stage, const double* values) override {
     times_.push_back(t);
     stage_codes_.push_back(code_of(stage));
-    values_.insert(values_.end(), values, values + columns_);
+    for (std::size_t c = 0; c < values_.size(); ++c) values_[c].push_back(values[c]);
   }
 
-  std::size_t rows() const { return times_.size(); }
-  const std::vector<double>& times() const { return times_; }
-  const std::vector<std::int32_t>& stage_codes() const { return stage_codes_; }
   const std::vector<std::string>& stages() const { return stages_; }
-  double value(std::size_t row, std::size_t column) const {
-    return values_[row * columns_ + column];
-  }
+  std::vector<double> take_times() { return std::move(times_); }
+  std::vector<std::int32_t> take_stage_codes() { return std::move(stage_codes_); }
+  std::vector<std::vector<double>> take_values() { return std::move(values_); }
 
  private:
   std::int32_t code_of(std::string_view stage) {
@@ -52,19 +50,19 @@ class MemorySink final : public hic::sim::TraceSink {
     return static_cast<std::int32_t>(last_ = stages_.size() - 1);
   }
 
-  std::size_t columns_;
   std::vector<double> times_;
   std::vector<std::int32_t> stage_codes_;
-  std::vector<double> values_;  // row-major while running
+  std::vector<std::vector<double>> values_;  // [column][row]
   std::vector<std::string> stages_;
   std::size_t last_ = 0;
 };
 
+// A numpy array that owns `v` (freed with the array).
 template <class T>
-py::array_t<T> to_array(const std::vector<T>& v) {
-  py::array_t<T> out(static_cast<py::ssize_t>(v.size()));
-  std::copy(v.begin(), v.end(), out.mutable_data());
-  return out;
+py::array_t<T> owning_array(std::vector<T>&& v) {
+  auto* owned = new std::vector<T>(std::move(v));
+  const py::capsule free_it(owned, [](void* p) { delete static_cast<std::vector<T>*>(p); });
+  return py::array_t<T>(static_cast<py::ssize_t>(owned->size()), owned->data(), free_it);
 }
 
 // The CLI's run size limits (io/run_size.h), in the Python spelling.
@@ -106,19 +104,12 @@ py::dict run(const PyScenario& scenario, int every, bool strict, bool allow_long
     out["interrupt"] = interrupt.exception();
     return out;
   }
-  const std::size_t rows = sink->rows();
-  py::array_t<double> values({static_cast<py::ssize_t>(columns.size()),
-                              static_cast<py::ssize_t>(rows)});
-  auto v = values.mutable_unchecked<2>();
-  for (std::size_t c = 0; c < columns.size(); ++c) {
-    for (std::size_t r = 0; r < rows; ++r) {
-      v(static_cast<py::ssize_t>(c), static_cast<py::ssize_t>(r)) = sink->value(r, c);
-    }
-  }
+  py::list values;
+  for (auto& column : sink->take_values()) values.append(owning_array(std::move(column)));
   py::dict out;
   out["columns"] = columns;
-  out["t"] = to_array(sink->times());
-  out["stage_codes"] = to_array(sink->stage_codes());
+  out["t"] = owning_array(sink->take_times());
+  out["stage_codes"] = owning_array(sink->take_stage_codes());
   out["stage_names"] = sink->stages();
   out["values"] = values;
   out["summary"] = to_python(hic::io::run_report_json(summary, context));

@@ -13,6 +13,9 @@ import pytest
 import hicsim
 
 LATENCY_LIMIT = 0.1  # s, signal to KeyboardInterrupt
+# An analysis polls every few ms (measured 1-18 ms); the margin is for a loaded 2-core CI
+# machine, where a 150 ms wait for a core was seen once.
+ANALYSIS_LATENCY_LIMIT = 0.25
 
 
 def long_scenario(scenario_path, duration):
@@ -159,7 +162,7 @@ def test_ctrl_c_stops_an_analysis_within_the_limit(scenario_path):
     latency = time.perf_counter() - sent[0]
     print(f"analyze: signal to KeyboardInterrupt: {latency * 1e3:.1f} ms "
           f"({time.perf_counter() - start:.2f} s after the start)")
-    assert latency < LATENCY_LIMIT
+    assert latency < ANALYSIS_LATENCY_LIMIT
     assert caught.value.partial_result is None  # stated in hicsim.analyze's docstring
     assert hicsim.analyze(s, points=50)["ok"]  # and the module is fine afterwards
 
@@ -188,5 +191,5 @@ def test_ctrl_c_stops_an_analysis_between_two_axes(scenario_path):
     latency = time.perf_counter() - sent[0]
     print(f"analyze (axes): signal to KeyboardInterrupt: {latency * 1e3:.1f} ms "
           f"({time.perf_counter() - start:.2f} s after the start)")
-    assert latency < LATENCY_LIMIT
+    assert latency < ANALYSIS_LATENCY_LIMIT
     assert caught.value.partial_result is None
