@@ -86,6 +86,7 @@ std::optional<hic::scenario::SurfaceSpec> surface_of(const PyScenario* s) {
   struct Surface {
     using Result = std::optional<hic::scenario::SurfaceSpec>;
     Result operator()(const hic::scenario::PortPlant&) const { return std::nullopt; }
+    Result operator()(const hic::scenario::ExtensionPlant&) const { return std::nullopt; }
     Result operator()(const hic::scenario::ArmPlant& arm) const { return arm.surface; }
     Result operator()(const hic::scenario::SerialChainPlant& chain) const { return chain.surface; }
   };
