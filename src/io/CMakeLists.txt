@@ -31,6 +31,18 @@ configure_file(scenario_schema_text.h.in
                ${CMAKE_CURRENT_BINARY_DIR}/generated/io/scenario_schema_text.h @ONLY)
 target_include_directories(hic_io PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
+# What the validator parses at each start: the schema without its annotations and whitespace
+# (a third of the text), made at build time by a host tool.
+add_executable(hic_schema_minify schema_minify.cpp)
+target_link_libraries(hic_schema_minify PRIVATE nlohmann_json::nlohmann_json hic_warnings)
+set(HIC_SCHEMA_FOR_VALIDATION ${CMAKE_CURRENT_BINARY_DIR}/generated/io/scenario_schema_for_validation.h)
+add_custom_command(OUTPUT ${HIC_SCHEMA_FOR_VALIDATION}
+                   COMMAND hic_schema_minify ${HIC_SCENARIO_SCHEMA} ${HIC_SCHEMA_FOR_VALIDATION}
+                   DEPENDS hic_schema_minify ${HIC_SCENARIO_SCHEMA}
+                   COMMENT "Minifying the scenario schema for the validator")
+add_custom_target(hic_schema_for_validation DEPENDS ${HIC_SCHEMA_FOR_VALIDATION})
+add_dependencies(hic_io hic_schema_for_validation)
+
 # The built-in default scenario (`hic-sim run` with no file) is embedded the same way.
 set(HIC_DEFAULT_SCENARIO ${PROJECT_SOURCE_DIR}/scenarios/peg_in_hole.json)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${HIC_DEFAULT_SCENARIO})

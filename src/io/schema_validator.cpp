@@ -12,6 +12,7 @@
 
 #include "common/error.h"
 #include "io/json_pointer.h"
+#include "io/scenario_schema_for_validation.h"
 #include "io/scenario_schema_text.h"
 
 namespace hic::io {
@@ -19,11 +20,13 @@ namespace hic::io {
 namespace {
 
 // Parsed once, on first use; the schema text is a compile-time constant, so a failure here
-// is a build defect (std::exception -> internal error), not a user error.
+// is a build defect (std::exception -> internal error), not a user error. The text parsed is
+// the schema without its annotations (descriptions, defaults: src/io/schema_minify.cpp),
+// which validate nothing.
 struct ParsedSchema {
   valijson::Schema schema;
   ParsedSchema() {
-    const auto document = nlohmann::json::parse(generated::kScenarioSchemaText);
+    const auto document = nlohmann::json::parse(generated::kScenarioSchemaForValidation);
     valijson::SchemaParser parser(valijson::SchemaParser::kDraft7);
     parser.populateSchema(valijson::adapters::NlohmannJsonAdapter(document), schema);
   }
