@@ -88,6 +88,8 @@ std::optional<hic::scenario::SurfaceSpec> surface_of(const PyScenario* s) {
     Result operator()(const hic::scenario::PortPlant&) const { return std::nullopt; }
     Result operator()(const hic::scenario::ArmPlant& arm) const { return arm.surface; }
     Result operator()(const hic::scenario::SerialChainPlant& chain) const { return chain.surface; }
+    // A plant kind registered by a program: no surface the figure knows of.
+    Result operator()(const hic::scenario::ExtensionPlant&) const { return std::nullopt; }
   };
   return std::visit(Surface{}, s->model->plant);
 }
