@@ -41,8 +41,12 @@ expect_in "$WORK/err" "results.csv exists: add --resume"
 
 # Resume after a kill: a sweep killed outright keeps its finished rows; --resume completes it
 # with the same table as an uninterrupted run.
+# Each variant simulates 30 s (Fig. 5 made ten times longer), so that 480 variants outlast the
+# 50 ms polls below on a loaded machine (of 3 s, they finished between two polls).
+sed 's/"duration": 3.0/"duration": 30.0/' "$SRC/scenarios/fig5_resistive_position.json" >"$WORK/fig5_long.json"
 big=$WORK/big.json
-sed -e 's/"samples": 2/"samples": 40/' -e 's#\.\./\.\./scenarios#'"$SRC"'/scenarios#' "$SWEEP" >"$big"
+sed -e 's/"samples": 2/"samples": 40/' -e 's#\.\./\.\./scenarios/fig5_resistive_position.json#'"$WORK"'/fig5_long.json#' "$SWEEP" >"$big"
+grep -q fig5_long "$big" || fail "the long sweep does not name the long scenario"
 expect_exit 0 "$big" -o "$WORK/whole" -j 2
 "$HIC_SIM" sweep "$big" -o "$WORK/killed" -j 2 >/dev/null 2>&1 &
 pid=$!
