@@ -6,6 +6,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <string_view>
 #include <unordered_map>
@@ -193,9 +194,55 @@ void check_joint(const TiXmlElement& joint, const std::string& source) {
   }
 }
 
+// The length of the well-formed UTF-8 sequence at text[i] (RFC 3629), 0 when there is none:
+// TinyXML's reader skips as many bytes as a lead byte announces, so a sequence cut short by the
+// end of the text reads past it (a heap overread found by the urdf harness).
+std::size_t utf8_length(const std::string& text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char c = byte(i);
+  if (c < 0x80) return c == 0 ? 0 : 1;
+  std::size_t n = 0;
+  unsigned char low = 0x80, high = 0xBF;  // the range of the second byte
+  if (c >= 0xC2 && c <= 0xDF) {
+    n = 2;
+  } else if (c >= 0xE0 && c <= 0xEF) {
+    n = 3;
+    if (c == 0xE0) low = 0xA0;
+    if (c == 0xED) high = 0x9F;  // no surrogates
+  } else if (c >= 0xF0 && c <= 0xF4) {
+    n = 4;
+    if (c == 0xF0) low = 0x90;
+    if (c == 0xF4) high = 0x8F;  // nothing above U+10FFFF
+  } else {
+    return 0;
+  }
+  if (i + n > text.size()) return 0;
+  if (byte(i + 1) < low || byte(i + 1) > high) return 0;
+  for (std::size_t k = 2; k < n; ++k) {
+    if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return 0;
+  }
+  return n;
+}
+
+// A URDF is XML in UTF-8 (the only encoding urdfdom's files use): no NUL byte, no malformed or
+// truncated sequence.
+void check_utf8(const std::string& text, const std::string& source) {
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t n = utf8_length(text, i);
+    if (n == 0) {
+      char byte[8];
+      std::snprintf(byte, sizeof byte, "0x%02x", static_cast<unsigned char>(text[i]));
+      refuse(source, line_of(text, i) + ": not UTF-8 text (byte " + byte +
+                         "): a URDF is XML in UTF-8");
+    }
+    i += n;
+  }
+}
+
 }  // namespace
 
 void check_urdf_text(const std::string& text, const std::string& source) {
+  check_utf8(text, source);
   std::size_t depth = 0, elements = 0;
   std::size_t i = 0;
   while (i < text.size()) {

@@ -7,7 +7,8 @@
 //    the element nesting and the element count (TinyXML parses nesting recursively: 100,000
 //    nested elements overflowed the stack), and refuses a document type declaration and any
 //    entity reference other than XML's five and character references (TinyXML expands none
-//    and reads no external file; refusing them says so instead of keeping "&x;" as text).
+//    and reads no external file; refusing them says so instead of keeping "&x;" as text), and
+//    refuses text that is not UTF-8 (TinyXML reads past the end of a truncated sequence).
 //  - check_urdf_values, on the raw XML: every number of the elements the chain uses, as
 //    written (urdfdom logs "Could not parse inertial element" and drops the inertia, keeping
 //    the link): <origin xyz rpy>, <mass value>, the six <inertia> moments (finite, and the

@@ -81,6 +81,20 @@ TEST(UrdfValidation, DoctypeAndUnknownEntitiesAreRefused) {
   EXPECT_NO_THROW(check_urdf_text(R"(<robot name="a &amp; b &#65; &#x42;"/>)", "x"));
 }
 
+// TinyXML skips as many bytes as a UTF-8 lead byte announces: a lead byte in the text's last
+// byte made it read past the end (heap-buffer-overflow under ASan, found by the urdf harness's
+// 10^6-execution campaign; tests/fuzz/corpus/urdf/class2-truncated-utf8). Text that is not
+// UTF-8 is refused, at its line and column, before any parser sees it.
+TEST(UrdfValidation, TextThatIsNotUtf8IsRefusedBeforeTheParser) {
+  EXPECT_HAS(error_of(robot() + "<a>\xdc"), "not UTF-8 text (byte 0xdc)");
+  EXPECT_HAS(error_of(robot() + "<a b=\"\xff\"/>"), "byte 0xff");
+  EXPECT_HAS(error_of(std::string("<robot name=\"a\0b\"/>", 18)), "byte 0x00");
+  EXPECT_HAS(error_of("<robot>\n<a>\xed\xa0\x80</a>"), "line 2, column 4");  // a surrogate
+  EXPECT_HAS(error_of("<robot name=\"\xe2\x82\"/>"), "byte 0xe2");           // cut short
+  // Well-formed multi-byte text (a BOM, a name in Greek, an emoji in a comment) is fine.
+  EXPECT_NO_THROW(check_urdf_text("\xef\xbb\xbf<robot name=\"\xce\xb1\xce\xb2\"><!-- \xf0\x9f\xa4\x96 --></robot>", "x"));
+}
+
 TEST(UrdfValidation, KinematicLoopsAreRefused) {
   const std::string own_parent = robot(std::string(R"(<mass value="1"/>)") + kInertia, "0 0 1",
                                        R"(<joint name="j3" type="fixed"><parent link="l3"/><child link="l3"/></joint>
