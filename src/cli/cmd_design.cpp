@@ -12,11 +12,13 @@
 #include "cli/common_options.h"
 #include "cli/exit_codes.h"
 #include "cli/guarded.h"
+#include "cli/inputs.h"
 #include "common/error.h"
 #include "impedance_design/design_chart.h"
 #include "impedance_design/design_loader.h"
 #include "impedance_design/design_scenario.h"
 #include "impedance_design/design_study.h"
+#include "io/json_document.h"
 #include "sweep/result_files.h"
 
 namespace hic::cli {
@@ -36,7 +38,11 @@ struct DesignOptions {
 
 int run_design(const DesignOptions& o) {
   if (o.file.empty()) throw InputError("give a DESIGN file (see --help)");
-  const impedance_design::DesignSpec spec = impedance_design::load_design(o.file);
+  // '-' is standard input; its scenario path is then relative to the working directory.
+  const impedance_design::DesignSpec spec =
+      o.file == "-" ? impedance_design::parse_design(io::parse_json_text(read_stdin_once(), kStdinLabel),
+                                                     kStdinLabel, ".")
+                    : impedance_design::load_design(o.file);
   verbose_note(o.common, "evaluating the grid of " + spec.name);
   const impedance_design::DesignStudy study(spec, {o.jobs, !o.no_verify});
   const std::string dir = o.out_dir.empty() ? spec.name + "-design" : o.out_dir;
@@ -99,7 +105,7 @@ void setup_design(CLI::App& app, int& exit_code) {
   CLI::App* sub = app.add_subcommand(
       "design", "Find impedance parameters that stay dual, stable and fast over a range of environments");
   sub->footer(kFooter);
-  sub->add_option("DESIGN", o->file, "Design file (JSON, docs/design.md)");
+  sub->add_option("DESIGN", o->file, "Design file (JSON, docs/design.md); - for standard input");
   sub->add_option("-o,--out", o->out_dir, "Output directory (default: <name>-design)")
       ->type_name("DIR");
   sub->add_option("--format", o->formats, "Chart formats (default: svg png pdf)")

@@ -111,7 +111,7 @@ analysis::Figure design_chart(const DesignSpec& spec, const DesignGrid& grid) {
   add(segments_series(lines.feasible_boundary, "feasible region boundary",
                                          "lines lw 2 lc rgb \"#1b7837\""));
   add(segments_series(lines.stability_edge,
-                                         "sampled-data stability edge (worst environment)",
+                                         "spectral radius = 1 - delta (worst environment)",
                                          "lines lw 2 dt 2 lc rgb \"#d73027\""));
   if (spec.constraints.show_passivity) {
     add(segments_series(lines.passivity_boundary,

@@ -1,5 +1,6 @@
 #include "impedance_design/design_loader.h"
 
+#include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <set>
@@ -50,6 +51,18 @@ std::set<std::string> identifiers(const std::string& text) {
     }
   }
   return out;
+}
+
+// The name becomes file names (<name>.svg, <name>-design/): one directory entry, no more.
+void check_design_name(const JsonReader& reader, const std::string& name, const std::string& at) {
+  const bool ok = name.size() <= 100 && name.front() != '.' && name.front() != '-' &&
+                  std::all_of(name.begin(), name.end(), [](char c) {
+                    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' ||
+                           c == '.' || c == '+';
+                  });
+  if (!ok)
+    reader.fail(at, "a design name is at most 100 of [A-Za-z0-9._+-], not starting with '.' or "
+                    "'-' (it names the output files)");
 }
 
 ParameterRange read_range(const JsonReader& reader, const nlohmann::json& value,
@@ -268,6 +281,7 @@ DesignSpec parse_design(const nlohmann::json& document, const std::string& file_
   spec.file = file_label;
   if (top.has("$schema")) top.string("$schema");
   spec.name = reader.nonempty_string(top.require("name"), top.pointer("name"));
+  check_design_name(reader, spec.name, top.pointer("name"));
   spec.description = top.string_or("description", "");
   const std::string relative =
       reader.nonempty_string(top.require("scenario"), top.pointer("scenario"));

@@ -14,9 +14,17 @@ DesignStudy::DesignStudy(const DesignSpec& spec, const StudyOptions& options)
   if (!grid_.best) return;
   const CandidateResult& b = grid_.cells[*grid_.best];
   best_ = evaluator_.evaluate(b.values[0], b.values[1], true);
-  if (options.verify && spec.verify) {
+  const std::size_t i = *grid_.best % grid_.x.size(), j = *grid_.best / grid_.x.size();
+  if (i == 0 || j == 0 || i + 1 == grid_.x.size() || j + 1 == grid_.y.size())
+    warnings_.push_back("the chosen design lies on the edge of the free parameters' grid: a "
+                        "better one may lie outside it (widen the ranges)");
+  if (options.verify && spec.verify && spec.delay_samples > 0) {
+    warnings_.push_back("not verified by simulation: the simulator has no loop delay, the "
+                        "design has " + std::to_string(spec.delay_samples) + " samples");
+  } else if (options.verify && spec.verify) {
     verification_ = verify_design(evaluator_, *best_);
-    warnings_ = verification_warnings(verification_, spec.verify_tolerance);
+    for (auto& w : verification_warnings(verification_, spec.verify_tolerance))
+      warnings_.push_back(std::move(w));
   }
 }
 

@@ -82,6 +82,8 @@ VerifiedRun run_one(const CandidateEvaluator& evaluator, const CandidateResult& 
     const auto pred = pair.step->settling_time;
     run.comparisons.push_back(compare("settling_time", pred, finite(m.settling_time),
                                       std::max(tol * pred.value_or(0.0), 2.0 * T)));
+    const double peak = pair.step->peak_force * std::abs(step);
+    run.comparisons.push_back(compare("peak_force", peak, finite(m.peak_force), tol * peak));
   }
   return run;
 }

@@ -13,7 +13,8 @@
 namespace hic::impedance_design {
 
 struct Comparison {
-  std::string quantity;  // "steady_state_error", "overshoot_percent", "settling_time"
+  // "steady_state_error", "overshoot_percent", "settling_time", "peak_force"
+  std::string quantity;
   std::optional<double> predicted, measured;
   double allowed = 0.0;  // the largest |predicted - measured| that agrees
   bool agrees = true;

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
-#include <mutex>
 #include <numbers>
 #include <vector>
 
@@ -17,32 +15,29 @@ double wall_required_damping(double K, double B, double T) {
 namespace {
 
 // e^{j w_k T} and the weight (T/2)/(1 - cos w_k T) / T of the test at w_k = (k/points) pi/T,
-// computed once per point count (the grid evaluates 10^5 laws on the same frequencies).
+// computed once for the default count (the grid evaluates 10^5 laws on the same frequencies).
 struct UnitCircle {
   std::vector<std::complex<double>> z;
   std::vector<double> weight;  // 1 / (2 (1 - cos w_k T))
 };
 
-const UnitCircle& unit_circle(int points) {
-  static std::mutex mutex;
-  static std::map<int, UnitCircle> cache;
-  const std::lock_guard<std::mutex> lock(mutex);
-  auto [it, fresh] = cache.try_emplace(points);
-  if (fresh) {
-    for (int k = 1; k <= points; ++k) {
-      const double theta = std::numbers::pi * k / points;  // w T
-      it->second.z.push_back(std::polar(1.0, theta));
-      it->second.weight.push_back(1.0 / (2.0 * (1.0 - std::cos(theta))));
-    }
+UnitCircle make_unit_circle(int points) {
+  UnitCircle c;
+  for (int k = 1; k <= points; ++k) {
+    const double theta = std::numbers::pi * k / points;  // w T
+    c.z.push_back(std::polar(1.0, theta));
+    c.weight.push_back(1.0 / (2.0 * (1.0 - std::cos(theta))));
   }
-  return it->second;
+  return c;
 }
 
 }  // namespace
 
 double required_damping(const std::function<std::complex<double>(std::complex<double>)>& H,
                         double T, int points) {
-  const UnitCircle& circle = unit_circle(points);
+  static const UnitCircle kDefault = make_unit_circle(kPassivityPoints);
+  const UnitCircle other = points == kPassivityPoints ? UnitCircle{} : make_unit_circle(points);
+  const UnitCircle& circle = points == kPassivityPoints ? kDefault : other;
   double worst = -std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < circle.z.size(); ++k) {
     const std::complex<double> z = circle.z[k];

@@ -19,8 +19,9 @@ double wall_required_damping(double K, double B, double T);
 
 // The general frequency-domain test: the largest right-hand side over `points` frequencies
 // w_k = (k/points) pi/T, k = 1..points (N s/m). H maps z to the law's gain (N/m).
+inline constexpr int kPassivityPoints = 512;
 double required_damping(const std::function<std::complex<double>(std::complex<double>)>& H,
-                        double T, int points = 512);
+                        double T, int points = kPassivityPoints);
 
 // The position-to-force law of a HIC outer loop as C-S's H(z): the inner loop u = m_r a + F
 // (eq. 3) puts the gain m_r/M in front of the outer law K0 x + rest(v) (eqs. 17, 23), whose

@@ -51,4 +51,10 @@ PY
 expect_exit 2 bad.json -o bad
 expect_in "$WORK/err" "bad.json: /free/0/name: the scenario has no parameter 'Bee'"
 expect_exit 2 missing.json
+expect_exit 0 --version
+expect_in "$WORK/out" "hic-sim "
+# '-' reads the design from standard input (its scenario path relative to the directory).
+"$HIC_SIM" design - -o stdin --no-verify --no-chart -q <bad.json >/dev/null 2>"$WORK/err"
+[ $? -eq 2 ] || fail "design - did not exit 2 for bad.json"
+expect_in "$WORK/err" "<stdin>: /free/0/name"
 finish

@@ -52,6 +52,11 @@ TEST(DesignLoader, ErrorsArePlaced) {
   EXPECT_NE(error_of(doc).find("did you mean 'objective'"), std::string::npos) << error_of(doc);
 
   doc = force_design();
+  doc["name"] = "../up";
+  EXPECT_NE(error_of(doc).find("/name: a design name is at most 100"), std::string::npos)
+      << error_of(doc);
+
+  doc = force_design();
   doc["stage"] = "pres";
   EXPECT_NE(error_of(doc).find("design.json: /stage: the scenario has no stage 'pres'"),
             std::string::npos) << error_of(doc);
