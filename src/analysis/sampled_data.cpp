@@ -77,29 +77,55 @@ StateSpace continuous_plant(double m_r, const sim::EnvironmentSplit& env, const 
 
 }  // namespace
 
-SampledLoop build_sampled_loop(const SampledPort& port) {
+namespace {
+
+double sample_period(const SampledPort& port) {
   if (!(port.sample_rate > 0.0) || !std::isfinite(port.sample_rate)) {
     throw InputError(
         "sample rate must be a positive number of Hz, got " + std::to_string(port.sample_rate),
         {"", port.pointer, std::nullopt});
   }
-  const double T = 1.0 / port.sample_rate;
-  const sim::ZremRealization r =
-      sim::realize_zrem(port.Zm, port.zm_text, T, port.method, port.pointer);
+  return 1.0 / port.sample_rate;
+}
+
+}  // namespace
+
+SampledPlant build_sampled_plant(const SampledPort& port) {
+  SampledPlant p;
+  p.T = sample_period(port);
   const sim::EnvironmentSplit env =
       sim::split_environment(port.Ze, port.Ze.to_string(), port.pointer);
-  const StateSpace zr = to_state_space(env.Zr);
-  const StateSpace plant = discretize_zoh(continuous_plant(port.robot_mass, env, zr), T);
+  p.Me = env.Me;
+  p.zr = to_state_space(env.Zr);
+  p.discrete = discretize_zoh(continuous_plant(port.robot_mass, env, p.zr), p.T);
+  return p;
+}
+
+sim::ZremRealization realize_port_law(const SampledPort& port) {
+  return sim::realize_zrem(port.Zm, port.zm_text, sample_period(port), port.method, port.pointer);
+}
+
+SampledLoop build_sampled_loop(const SampledPort& port) {
+  // The law first: its errors (Zm not realisable) come before the environment's.
+  const sim::ZremRealization r = realize_port_law(port);
+  return build_sampled_loop(port, build_sampled_plant(port), r);
+}
+
+SampledLoop build_sampled_loop(const SampledPort& port, const SampledPlant& sampled,
+                               const sim::ZremRealization& r) {
+  const double T = sampled.T;
+  const StateSpace& zr = sampled.zr;
+  const StateSpace& plant = sampled.discrete;
   const StateSpace& rest = r.discrete;
 
   Layout l;
   l.np = plant.order();
   l.nr = rest.order();
   l.nd = port.delay_samples;
-  l.nu = env.Me != 0.0 ? 1 : 0;
+  l.nu = sampled.Me != 0.0 ? 1 : 0;
   const int n = l.n();
   const double m_r = port.robot_mass;
-  const double m = m_r + env.Me;
+  const double m = m_r + sampled.Me;
   const bool position = port.mode == ControlMode::Position;
 
   // Sensors at t_k: F = u - m_r xdd = (m_r/m)(Dz v + Cz z) + (Me/m) u_{k-1}.
@@ -108,7 +134,7 @@ SampledLoop build_sampled_loop(const SampledPort& port) {
   Signal F{Eigen::RowVectorXd::Zero(n), Eigen::RowVectorXd::Zero(4)};
   F.state(1) = (m_r / m) * (zr.D.size() ? zr.D(0, 0) : 0.0);
   if (zr.order() > 0) F.state.segment(2, zr.order()) = (m_r / m) * zr.C;
-  if (l.nu) F.state(n - 1) = env.Me / m;
+  if (l.nu) F.state(n - 1) = sampled.Me / m;
 
   // Outer loop (sim/axis_law.cpp): the rest filter sees v_m - v (position) or v (force).
   const Signal Eq = position ? unit_input(l, kInputVm) + (-1.0) * V : V;
@@ -281,17 +307,26 @@ std::string format_hz(double hz) {
 }  // namespace
 
 SampledDataResult sampled_data_stability(const SampledPort& port) {
-  SampledDataResult result;
-  result.sample_rate = port.sample_rate;
-  result.continuous_stable = check_duality(port.Ze, port.Zm, port.mode).closed_loop_stable;
+  const bool continuous_stable = check_duality(port.Ze, port.Zm, port.mode).closed_loop_stable;
   SampledLoop loop;
   try {
     loop = build_sampled_loop(port);
   } catch (const InputError& e) {
+    SampledDataResult result;
+    result.sample_rate = port.sample_rate;
+    result.continuous_stable = continuous_stable;
     result.verdict = SampledVerdict::NotRealizable;
     result.message = e.what();
     return result;
   }
+  return sampled_data_stability(port, loop, continuous_stable);
+}
+
+SampledDataResult sampled_data_stability(const SampledPort& port, const SampledLoop& loop,
+                                         bool continuous_stable) {
+  SampledDataResult result;
+  result.sample_rate = port.sample_rate;
+  result.continuous_stable = continuous_stable;
   const Modes m = modes_of(loop);
   result.eigenvalues = m.eigenvalues;
   result.spectral_radius = m.radius;

@@ -17,6 +17,8 @@
 
 #include "algebra/duality.h"
 #include "algebra/rational.h"
+#include "algebra/state_space.h"
+#include "design/zrem_realization.h"
 #include "scenario/scenario.h"
 
 namespace hic::engine {
@@ -65,6 +67,21 @@ struct SampledLoop {
 // than one power of s.
 SampledLoop build_sampled_loop(const SampledPort& port);
 
+// The two halves of the loop, for studies that pair many laws with a few environments
+// (impedance_design/): the environment side depends on Ze, the robot mass and the rate only,
+// the realised law on Zm and the rate only. build_sampled_loop(port) is
+// build_sampled_loop(port, build_sampled_plant(port), realize_port_law(port)).
+struct SampledPlant {
+  double T = 1e-3;       // s
+  double Me = 0.0;       // kg, the environment's mass term
+  StateSpace zr;         // Zr of Ze = Me s + Zr, continuous
+  StateSpace discrete;   // [x, v, Zr states] under the zero-order hold
+};
+SampledPlant build_sampled_plant(const SampledPort& port);
+sim::ZremRealization realize_port_law(const SampledPort& port);
+SampledLoop build_sampled_loop(const SampledPort& port, const SampledPlant& plant,
+                               const sim::ZremRealization& law);
+
 // Discrete frequency response at omega (rad/s, 0 < omega < pi/T) of the sampled output
 // (v or F) to a sampled sinusoidal command: for v/v_m the commands x_m = v_m/(j omega) and
 // dv_m/dt = j omega v_m go with it, as eq. (6) assumes.
@@ -108,6 +125,10 @@ struct SampledDataResult {
 
 // The verdict at port.sample_rate.
 SampledDataResult sampled_data_stability(const SampledPort& port);
+// The same on a loop built for `port`, with the continuous verdict already known (the
+// closed-loop stability of check_duality).
+SampledDataResult sampled_data_stability(const SampledPort& port, const SampledLoop& loop,
+                                         bool continuous_stable);
 
 // Searches for the edge of stability around the given design (docs/analysis.md):
 //  - min_sample_rate: scanning down (or up, when unstable) from the nominal rate by factors

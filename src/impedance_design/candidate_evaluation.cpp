@@ -27,6 +27,17 @@ CandidateEvaluator::CandidateEvaluator(const DesignSpec& spec)
   }
   port_.sample_rate = spec.sample_rate;
   port_.delay_samples = spec.delay_samples;
+  for (const auto& e : environments_) {
+    analysis::SampledPort p = port_;
+    p.Ze = e.Ze;
+    try {
+      plants_.emplace_back(analysis::build_sampled_plant(p));
+      plant_errors_.emplace_back();
+    } catch (const InputError& error) {
+      plants_.emplace_back(std::nullopt);
+      plant_errors_.emplace_back(error.what());
+    }
+  }
 }
 
 Rational CandidateEvaluator::manipulator(double x, double y) const {
@@ -43,6 +54,8 @@ bool CandidateEvaluator::needs_step() const {
 }
 
 PairResult CandidateEvaluator::evaluate_pair(const analysis::SampledPort& port,
+                                             std::size_t environment,
+                                             const sim::ZremRealization* law,
                                              bool detailed) const {
   const Constraints& c = spec_->constraints;
   PairResult r;
@@ -61,7 +74,15 @@ PairResult CandidateEvaluator::evaluate_pair(const analysis::SampledPort& port,
     fail([&] { return d.realizability_reason; });
     return r;
   }
-  const analysis::SampledDataResult s = analysis::sampled_data_stability(port);
+  if (!law || !plants_[environment]) {
+    fail([&] { return law ? plant_errors_[environment] : std::string("Zm cannot be realised"); });
+    return r;
+  }
+  // The loop from the candidate's realised law and the environment's sampled plant, and the
+  // verdict of analysis/sampled_data.h on it (the same as sampled_data_stability(port)).
+  const analysis::SampledLoop loop = analysis::build_sampled_loop(port, *plants_[environment], *law);
+  const analysis::SampledDataResult s =
+      analysis::sampled_data_stability(port, loop, d.closed_loop_stable);
   r.sampled_ok = s.ok();
   r.spectral_radius = s.spectral_radius;
   if (!s.ok()) fail([&] { return s.message; });
@@ -75,8 +96,7 @@ PairResult CandidateEvaluator::evaluate_pair(const analysis::SampledPort& port,
         std::abs(*d.steady_state_error) * spec_->step <= *c.max_steady_state_error))
     fail([] { return "steady-state error above the bound"; });
   if (s.ok() && (detailed || (needs_step() && r.reason.empty()))) {
-    r.step = predict_step(analysis::build_sampled_loop(port), port.mode,
-                          step_horizon(s.spectral_radius));
+    r.step = predict_step(loop, port.mode, step_horizon(s.spectral_radius));
     if (c.max_overshoot_percent && r.step->overshoot_percent > *c.max_overshoot_percent)
       fail([] { return "overshoot above the bound"; });
     if (c.max_settling_time &&
@@ -97,23 +117,23 @@ CandidateResult CandidateEvaluator::evaluate(double x, double y, bool detailed) 
   port.Zm = manipulator(x, y);
   const Constraints& c = spec_->constraints;
   const double T = 1.0 / spec_->sample_rate;
-  if (c.show_passivity) {
-    try {
-      const sim::ZremRealization r =
-          sim::realize_zrem(port.Zm, port.zm_text, T, port.method, port.pointer);
-      out.required_damping = required_damping(controller_port_law(r, port.robot_mass, T,
-                                                                  spec_->delay_samples), T);
-      out.passivity_margin = c.robot_damping - out.required_damping;
-    } catch (const InputError&) {
-      // Not realisable: the pairs say so.
-    }
+  std::optional<sim::ZremRealization> law;
+  try {
+    law = analysis::realize_port_law(port);
+  } catch (const InputError&) {
+    // Not realisable: the pairs say so (check_duality's reason).
+  }
+  if (c.show_passivity && law) {
+    out.required_damping =
+        required_damping(controller_port_law(*law, port.robot_mass, T, spec_->delay_samples), T);
+    out.passivity_margin = c.robot_damping - out.required_damping;
   }
   out.feasible = true;
   out.worst_radius = 0.0;
   double worst_value = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < environments_.size(); ++i) {
     port.Ze = environments_[i].Ze;
-    PairResult p = evaluate_pair(port, detailed);
+    PairResult p = evaluate_pair(port, i, law ? &*law : nullptr, detailed);
     out.feasible = out.feasible && p.feasible;
     out.worst_radius = std::isnan(p.spectral_radius) ? std::numeric_limits<double>::infinity()
                                                      : std::max(out.worst_radius, p.spectral_radius);

@@ -61,11 +61,16 @@ class CandidateEvaluator {
   bool better(const CandidateResult& a, const CandidateResult& b) const;
 
  private:
-  PairResult evaluate_pair(const analysis::SampledPort& port, bool detailed) const;
+  PairResult evaluate_pair(const analysis::SampledPort& port, std::size_t environment,
+                           const sim::ZremRealization* law, bool detailed) const;
   bool needs_step() const;
 
   const DesignSpec* spec_;
   std::vector<EnvironmentCase> environments_;
+  // The environment side of each sampled loop, built once (none: Ze cannot be sampled, and
+  // plant_errors_ says why).
+  std::vector<std::optional<analysis::SampledPlant>> plants_;
+  std::vector<std::string> plant_errors_;
   analysis::SampledPort port_;  // robot mass, mode, rate, method, delay of the design's axis
 };
 
