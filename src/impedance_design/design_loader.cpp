@@ -188,7 +188,7 @@ void read_options(const JsonObject& top, DesignSpec& spec) {
   const JsonReader& reader = top.reader();
   spec.sample_rate = top.number_or("sample_rate", spec.base.controller.sample_rate,
                                    NumberRule::Positive);
-  spec.delay_samples = static_cast<int>(top.integer_or("delay_samples", 0, 0, 1000));
+  spec.delay_samples = static_cast<int>(top.integer_or("delay_samples", 0, 0, kMaxDelaySamples));
   spec.step = top.number_or("step", 1.0, NumberRule::Positive);
   if (top.has("objective")) {
     const JsonObject o(reader, top.require("objective"), top.pointer("objective"),

@@ -4,7 +4,7 @@
 #    file through the same entry point; CTest runs it (label "fuzz"), a few seconds in all.
 #  - HIC_SIM_FUZZ=ON (clang only, scripts/fuzz.sh): fuzz_<name>, linked with libFuzzer under
 #    ASan + UBSan, the whole project instrumented by the top-level CMakeLists.txt.
-set(HIC_FUZZ_HARNESSES impedance expression scenario trace sweep urdf slurm merge)
+set(HIC_FUZZ_HARNESSES impedance expression scenario trace sweep urdf slurm merge design)
 set(HIC_FUZZ_LIBS_impedance hic_algebra)
 set(HIC_FUZZ_LIBS_expression hic_expr)
 set(HIC_FUZZ_LIBS_scenario hic_io)
@@ -13,9 +13,12 @@ set(HIC_FUZZ_LIBS_sweep hic_sweep)
 set(HIC_FUZZ_LIBS_urdf hic_model)
 set(HIC_FUZZ_LIBS_slurm hic_sweep)
 set(HIC_FUZZ_LIBS_merge hic_sweep)
+set(HIC_FUZZ_LIBS_design hic_impedance_design)
 
 # The sweep harness resolves relative base scenarios against the shipped sweeps' folder.
-set(HIC_FUZZ_DEFINITIONS HIC_FUZZ_SWEEP_DIR="${PROJECT_SOURCE_DIR}/scenarios/sweeps")
+# The design harness resolves them against the shipped designs' folder.
+set(HIC_FUZZ_DEFINITIONS HIC_FUZZ_SWEEP_DIR="${PROJECT_SOURCE_DIR}/scenarios/sweeps"
+                         HIC_FUZZ_DESIGN_DIR="${PROJECT_SOURCE_DIR}/scenarios/designs")
 
 foreach(name ${HIC_FUZZ_HARNESSES})
   if(HIC_SIM_FUZZ)

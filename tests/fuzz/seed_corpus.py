@@ -110,6 +110,11 @@ for path in sorted(glob.glob("scenarios/sweeps/*.json")) + sorted(
         document = json.load(f)
     put("sweep", "seed-" + path.replace("/", "_"),
         json.dumps(rebased(document, os.path.dirname(path)), indent=1))
+# Design files: they live in scenarios/designs/, the folder the design harness resolves their
+# base scenarios against, so they are taken as they are.
+for path in sorted(glob.glob("scenarios/designs/*.json")):
+    with open(path) as f:
+        put("design", "seed-" + path.replace("/", "_"), json.dumps(json.load(f), indent=1))
 with open("scenarios/fig5_resistive_position.json") as f:
     fig5 = json.load(f)
 put("sweep", "seed-inline-scenario", json.dumps({
