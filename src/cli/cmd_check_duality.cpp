@@ -24,6 +24,8 @@
 #include "cli/guarded.h"
 #include "cli/inputs.h"
 #include "common/error.h"
+#include "common/identifiers.h"
+#include "common/text_table.h"
 #include "io/scenario_loader.h"
 
 namespace hic::cli {
@@ -58,23 +60,6 @@ Rational parse_option_impedance(const std::string& option, const std::string& te
   } catch (const InputError& e) {
     throw e.within(option, "");
   }
-}
-
-// The names an impedance or expression text reads: its identifiers.
-std::set<std::string> identifiers(const std::string& text) {
-  std::set<std::string> out;
-  for (std::size_t i = 0; i < text.size();) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    if (std::isalpha(c) || c == '_') {
-      std::size_t j = i;
-      while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_')) ++j;
-      out.insert(text.substr(i, j - i));
-      i = j;
-    } else {
-      i += std::isdigit(c) ? std::strspn(text.c_str() + i, "0123456789.eE+-") : 1;
-    }
-  }
-  return out;
 }
 
 // Every --param must be read by --env or --manipulator (directly or through another --param),
@@ -158,18 +143,7 @@ void print_table(const std::vector<Check>& checks, bool ok, std::ostream& out) {
                     yes_no(r.closed_loop_stable), error_text(r),
                     c.sampled ? yes_no(c.sampled->ok()) : "-"});
   }
-  std::vector<std::size_t> width(rows.front().size(), 0);
-  for (const auto& row : rows) {
-    for (std::size_t k = 0; k < row.size(); ++k) width[k] = std::max(width[k], row[k].size());
-  }
-  for (const auto& row : rows) {
-    std::string line;
-    for (std::size_t k = 0; k < row.size(); ++k) {
-      line += row[k];
-      if (k + 1 < row.size()) line += std::string(width[k] - row[k].size() + 2, ' ');
-    }
-    out << line << '\n';
-  }
+  hic::print_table(rows, out);
   std::size_t failed = 0;
   for (const auto& c : checks) {
     if (c.ok()) continue;

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "common/did_you_mean.h"
+#include "common/identifiers.h"
 #include "impedance_design/environment_cases.h"
 #include "io/json_document.h"
 #include "io/json_fields.h"
@@ -25,33 +26,6 @@ using io::json_pointer_append;
 const std::vector<std::string> kTopKeys = {
     "$schema", "name",        "description", "scenario", "stage",     "axis",  "sample_rate",
     "delay_samples", "environment", "free", "constraints", "objective", "step",  "verify"};
-
-// The identifiers of an expression text (parameter names it reads).
-std::set<std::string> identifiers(const std::string& text) {
-  std::set<std::string> out;
-  for (std::size_t i = 0; i < text.size();) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    if (std::isalpha(c) || c == '_') {
-      std::size_t j = i;
-      while (j < text.size() &&
-             (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_'))
-        ++j;
-      out.insert(text.substr(i, j - i));
-      i = j;
-    } else if (std::isdigit(c) || c == '.') {
-      // A number with its exponent ("1e-3") is not an identifier.
-      ++i;
-      while (i < text.size() && (std::isalnum(static_cast<unsigned char>(text[i])) ||
-                                 text[i] == '.' ||
-                                 ((text[i] == '+' || text[i] == '-') &&
-                                  (text[i - 1] == 'e' || text[i - 1] == 'E'))))
-        ++i;
-    } else {
-      ++i;
-    }
-  }
-  return out;
-}
 
 // The name becomes file names (<name>.svg, <name>-design/): one directory entry, no more.
 void check_design_name(const JsonReader& reader, const std::string& name, const std::string& at) {

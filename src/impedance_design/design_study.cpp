@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "analysis/format_shortest.h"
+#include "common/text_table.h"
 #include "impedance_design/design_scenario.h"
 
 namespace hic::impedance_design {
@@ -82,20 +83,6 @@ std::string cell(std::optional<double> v, int digits = 4) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.*g", digits, *v);
   return buf;
-}
-
-void print_rows(const std::vector<std::vector<std::string>>& rows, std::ostream& out) {
-  std::vector<std::size_t> width(rows.front().size(), 0);
-  for (const auto& row : rows)
-    for (std::size_t k = 0; k < row.size(); ++k) width[k] = std::max(width[k], row[k].size());
-  for (const auto& row : rows) {
-    std::string line;
-    for (std::size_t k = 0; k < row.size(); ++k) {
-      line += row[k];
-      if (k + 1 < row.size()) line += std::string(width[k] - row[k].size() + 2, ' ');
-    }
-    out << line << '\n';
-  }
 }
 
 }  // namespace
@@ -218,7 +205,7 @@ std::string DesignStudy::report_text() const {
          p.step ? cell(p.step->settling_time, 4) : "-",
          p.step ? cell(p.step->peak_force * s.step, 4) : "-", p.feasible ? "yes" : "NO"});
   }
-  print_rows(rows, out);
+  hic::print_table(rows, out);
   if (!verification_.empty()) {
     out << "verification by simulation (run pipeline, tolerance "
         << format_shortest(s.verify_tolerance) << "):\n";
@@ -230,7 +217,7 @@ std::string DesignStudy::report_text() const {
         vrows.push_back({r.label, r.outcome, c.quantity, cell(c.predicted, 5),
                          cell(c.measured, 5), c.agrees ? "yes" : "NO"});
     }
-    print_rows(vrows, out);
+    hic::print_table(vrows, out);
   }
   return out.str();
 }
