@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -102,16 +103,29 @@ void write_meta(const std::string& path, const ResultMeta& meta) {
   write_text(path, j.dump(2) + "\n");
 }
 
+// A count of meta.json, an integer in JSON: nlohmann converts a number that is not one (an
+// integer literal beyond int64 is read as a double) with a cast whose overflow is undefined
+// (found by the merge harness: "variants": 7.8e55).
+std::int64_t count_at(const nlohmann::json& j, const char* key, const std::string& path) {
+  const nlohmann::json& v = j.at(key);
+  if (!v.is_number_integer() || (v.is_number_unsigned() && v.get<std::uint64_t>() > INT64_MAX)) {
+    throw InputError(std::string("not a sweep result description: '") + key +
+                         "' is not an integer count (" + v.dump() + ")",
+                     {path, std::string("/") + key, {}});
+  }
+  return v.get<std::int64_t>();
+}
+
 ResultMeta read_meta(const std::string& path) {
   const nlohmann::json j = io::read_json_file(path);
   try {
     ResultMeta meta;
     meta.sweep = j.at("sweep").get<std::string>();
     meta.fingerprint = std::stoull(j.at("fingerprint").get<std::string>(), nullptr, 16);
-    meta.variants = j.at("variants").get<std::int64_t>();
-    meta.shard = j.at("shard").get<std::int64_t>();
-    meta.shards = j.at("shards").get<std::int64_t>();
-    meta.rows = j.at("rows").get<std::int64_t>();
+    meta.variants = count_at(j, "variants", path);
+    meta.shard = count_at(j, "shard", path);
+    meta.shards = count_at(j, "shards", path);
+    meta.rows = count_at(j, "rows", path);
     meta.complete = j.at("complete").get<bool>();
     check_counts(meta, path);
     return meta;

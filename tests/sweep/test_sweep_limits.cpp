@@ -127,6 +127,17 @@ TEST(SweepLimits, MergeChecksTheCountsAndRowsItReads) {
   EXPECT_HAS(merge_error(dir), "\"variants\": 1000000000000 is not a count");
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  // A count beyond int64 is a double in JSON: refused, not cast (undefined behaviour under
+  // UBSan, found by the merge harness; corpus/merge/class6-count-beyond-int64).
+  write(dir + "/" + shard_stem(0, 2) + ".meta.json", R"({"sweep": "t", "fingerprint": "00000000000000ab",
+      "variants": 77777777777777777777777777777777777777777777777777777777, "shard": 0,
+      "shards": 2, "rows": 1, "complete": true})");
+  EXPECT_HAS(merge_error(dir), "'variants' is not an integer count");
+  write(dir + "/" + shard_stem(0, 2) + ".meta.json", R"({"sweep": "t", "fingerprint": "00000000000000ab",
+      "variants": 4, "shard": 0, "shards": 1.5, "rows": 1, "complete": true})");
+  EXPECT_HAS(merge_error(dir), "'shards' is not an integer count");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
   meta(0, 1000000, 1000000000, 1);
   EXPECT_HAS(merge_error(dir), "missing shard(s) 1, 2, 3");
   EXPECT_HAS(merge_error(dir), "(999999 in all)");
