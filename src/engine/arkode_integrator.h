@@ -26,7 +26,9 @@ class ArkodeIntegrator final : public Integrator {
   ArkodeIntegrator(const ArkodeIntegrator&) = delete;
   ArkodeIntegrator& operator=(const ArkodeIntegrator&) = delete;
 
-  const char* method() const override { return "erk_arkode"; }
+  const char* method() const override {
+    return scenario::method_name(scenario::SolverSpec::Method::ErkArkode);
+  }
   void sample(double t) override;
   void restart(double t, const double* y) override;
   Reached advance(double t_stop) override;

@@ -22,7 +22,8 @@ class CvodeIntegrator final : public Integrator {
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
 
   const char* method() const override {
-    return bdf_ ? "bdf" : continued_ ? "adams_continued" : "adams";
+    using M = scenario::SolverSpec::Method;
+    return scenario::method_name(bdf_ ? M::Bdf : continued_ ? M::AdamsContinued : M::Adams);
   }
   // adams_continued: CVODE keeps its history across samples (the stop time alone ends each
   // interval), although the held actuation jumps there: a measured alternative whose error

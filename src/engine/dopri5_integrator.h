@@ -34,7 +34,9 @@ class Dopri5Integrator final : public Integrator {
                    const double* y0)
       : Dopri5Integrator(plant, spec, t0, y0, Options{}) {}
 
-  const char* method() const override { return "erk"; }
+  const char* method() const override {
+    return scenario::method_name(scenario::SolverSpec::Method::Erk);
+  }
   void sample(double t) override;
   void restart(double t, const double* y) override;
   Reached advance(double t_stop) override;

@@ -18,6 +18,7 @@
 
 #include "engine/integrator.h"
 #include "plants/controlled_plant.h"
+#include "scenario/scenario.h"
 
 namespace hic::sim {
 
@@ -26,7 +27,7 @@ class ExactZohIntegrator final : public Integrator {
   // Throws SolverError when the plant has no linear form or has root functions.
   ExactZohIntegrator(const ControlledPlant& plant, double t0, const double* y0);
 
-  const char* method() const override { return "exact_zoh"; }
+  const char* method() const override { return scenario::method_name(scenario::SolverSpec::Method::ExactZoh); }
   // The held actuation is read at the start of each advance(): nothing to do at a sample.
   void sample(double) override {}
   void restart(double t, const double* y) override;

@@ -21,7 +21,9 @@ class Rk4Integrator final : public Integrator {
   Rk4Integrator(const Plant& plant, const scenario::SolverSpec& spec, double t0,
                 const double* y0);
 
-  const char* method() const override { return "rk4"; }
+  const char* method() const override {
+    return scenario::method_name(scenario::SolverSpec::Method::Rk4);
+  }
   void sample(double t) override;
   void restart(double t, const double* y) override;
   Reached advance(double t_stop) override;

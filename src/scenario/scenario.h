@@ -370,9 +370,13 @@ struct SolverSpec {
   int substeps = 10;      // rk4: steps per controller interval
 };
 
-// The scenario file's names of the methods, in the order of SolverSpec::Method.
+// The scenario file's names of the methods, in the order of SolverSpec::Method: the one place
+// they are written (the integrators report theirs through method_name).
 inline constexpr const char* kSolverMethodNames[] = {
     "auto", "exact_zoh", "erk", "adams", "bdf", "erk_arkode", "adams_continued", "rk4"};
+constexpr const char* method_name(SolverSpec::Method m) {
+  return kSolverMethodNames[static_cast<int>(m)];
+}
 
 struct OutputSpec {
   int every = 1;  // one trace row per `every` controller samples
