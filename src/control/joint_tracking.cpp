@@ -63,8 +63,9 @@ void JointTracker::record(const Eigen::VectorXd& u) {
   ++samples_;
 }
 
-void JointTracker::record_switching(const Eigen::VectorXd& s, const Eigen::VectorXd& band,
-                                    const Eigen::VectorXd& phi) {
+void JointTracker::record_switching(Eigen::Ref<const Eigen::VectorXd> s,
+                                    Eigen::Ref<const Eigen::VectorXd> band,
+                                    Eigen::Ref<const Eigen::VectorXd> phi) {
   switching_ = true;
   const double t = static_cast<double>(switch_samples_) * T_;
   for (std::size_t i = 0; i < reached_.size(); ++i) {

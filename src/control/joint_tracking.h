@@ -29,8 +29,9 @@ class JointTracker {
   // Adds the last sample to the statistics: the torque u, and for VSMFC the switching
   // functions s, the predicted band and the boundary-layer widths phi (all per joint).
   void record(const Eigen::VectorXd& u);
-  void record_switching(const Eigen::VectorXd& s, const Eigen::VectorXd& band,
-                        const Eigen::VectorXd& phi);
+  // (Ref: VSMFC's fixed-size vectors bind without a heap copy, once per sample.)
+  void record_switching(Eigen::Ref<const Eigen::VectorXd> s, Eigen::Ref<const Eigen::VectorXd> band,
+                        Eigen::Ref<const Eigen::VectorXd> phi);
   std::vector<JointSummary> summary(double simulated_time) const;
 
  private:
