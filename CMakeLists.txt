@@ -30,6 +30,8 @@ find_package(fmt 9 REQUIRED)
 # Debian's orocos_kdl config defines no imported target, only orocos_kdl_LIBRARIES.
 find_package(urdfdom REQUIRED)
 find_package(orocos_kdl REQUIRED)
+# The design tool's bounded optimiser for more than two free parameters (docs/design.md).
+find_package(NLopt 2.7 REQUIRED)
 
 # Warnings apply to our targets only (not to global flags): see hic_warnings.
 add_library(hic_warnings INTERFACE)

@@ -108,6 +108,7 @@ set_property(GLOBAL APPEND PROPERTY HIC_SIM_PACKAGE_DEPENDENCIES
   "find_dependency(muparser)"
   "find_dependency(urdfdom)"
   "find_dependency(orocos_kdl)"
+  "find_dependency(NLopt 2.7)"
   "find_dependency(Threads)")
 get_property(_hic_dependencies GLOBAL PROPERTY HIC_SIM_PACKAGE_DEPENDENCIES)
 list(JOIN _hic_dependencies "\n" HIC_SIM_FIND_DEPENDENCIES)

@@ -10,7 +10,7 @@ packages=(
   gnuplot-nox python3-numpy python3-scipy
   pybind11-dev python3-dev python3-pytest python3-pandas python3-hypothesis
   python3-tqdm python3-venv python3-pip python3-setuptools python3-wheel python3-build lintian
-  liburdfdom-dev liborocos-kdl-dev libtinyxml-dev
+  liburdfdom-dev liborocos-kdl-dev libtinyxml-dev libnlopt-dev
   slurmctld slurmd munge
   clang libclang-rt-14-dev
   strace

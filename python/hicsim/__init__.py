@@ -535,8 +535,10 @@ DesignLike = Union[str, "os.PathLike[str]", Mapping[str, Any]]
 class DesignResult:
     """A design study (docs/design.md), as ``hic-sim design`` computes it.
 
-    ``x``, ``y``: the values of the two free parameters (``x_name``, ``y_name``), in the design
-    file's order. ``feasible`` (bool), ``objective``, ``worst_radius`` (the largest spectral
+    ``x``, ``y``: the values of the chart's two free parameters (``x_name``, ``y_name``, the
+    first two of the design file); ``through``: the values at which the chart holds any further
+    free parameter (the optimiser's optimum; empty for two). ``free``: every free parameter's
+    name, in the file's order. ``feasible`` (bool), ``objective``, ``worst_radius`` (the largest spectral
     radius over the environments) and ``passivity_margin`` (b minus Colgate-Schenkel's required
     damping, N s/m): arrays of shape ``(len(y), len(x))``, ``[j, i]`` at ``(x[i], y[j])``, as the
     chart draws them. ``report``: the dict of ``hic-sim design --json``, bit for bit. ``best``:
@@ -550,11 +552,13 @@ class DesignResult:
         self.y_name: str = grid["y_name"]
         self.x: np.ndarray = grid["x"]
         self.y: np.ndarray = grid["y"]
+        self.report: Dict[str, Any] = raw["report"]
+        self.free: List[str] = [f["name"] for f in self.report["free"]]
+        self.through: Dict[str, float] = dict(self.report["grid"]["through"])
         self.feasible: np.ndarray = grid["feasible"].astype(bool)
         self.objective: np.ndarray = grid["objective"]
         self.worst_radius: np.ndarray = grid["worst_radius"]
         self.passivity_margin: np.ndarray = grid["passivity_margin"]
-        self.report: Dict[str, Any] = raw["report"]
         self.best: Optional[Dict[str, Any]] = self.report.get("best")
         self.warnings: List[str] = list(self.report.get("warnings", []))
         text = raw["scenario"]
@@ -568,21 +572,22 @@ class DesignResult:
 
     def __repr__(self) -> str:
         best = ("no feasible design" if self.best is None else "best " + ", ".join(
-            f"{name}={self.best[name]:.6g}" for name in (self.x_name, self.y_name)))
+            f"{name}={self.best[name]:.6g}" for name in self.free))
         return (f"DesignResult({self.report['design']!r}: {int(self.feasible.sum())} of "
                 f"{self.feasible.size} feasible, {best})")
 
 
 def design(design: DesignLike, jobs: Optional[int] = None, *, verify: bool = True) -> DesignResult:
-    """Runs a design study (docs/design.md) as ``hic-sim design`` does: the grid over the two
-    free parameters against every environment of the range, the chosen design in detail and,
-    unless ``verify`` is False (or the file says so), its verification by simulation.
+    """Runs a design study (docs/design.md) as ``hic-sim design`` does: the search (the grid
+    over the two free parameters, or the bounded optimiser over all of them and then the chart's
+    grid through its optimum), the chosen design in detail against every environment of the
+    range and, unless ``verify`` is False (or the file says so), its verification by simulation.
 
     ``design``: a design file, or a dict shaped like one (its relative scenario path from the
     working directory). ``jobs``: worker threads (default: all cores); the result is the same
     for any number. Raises hicsim.InputError for a bad file, naming its JSON pointer.
 
-    Ctrl-C stops the grid at its next candidate; the signal's exception (KeyboardInterrupt) is
+    Ctrl-C stops the search at its next candidate; the signal's exception (KeyboardInterrupt) is
     raised, with ``partial_result`` None."""
     if jobs is not None and int(jobs) < 1:
         raise ValueError("jobs must be a positive number of threads")

@@ -43,7 +43,11 @@ int run_design(const DesignOptions& o) {
       o.file == "-" ? impedance_design::parse_design(json::parse_json_text(read_stdin_once(), kStdinLabel),
                                                      kStdinLabel, ".")
                     : impedance_design::load_design(o.file);
-  verbose_note(o.common, "evaluating the grid of " + spec.name);
+  verbose_note(o.common, std::string(spec.search.method ==
+                                             impedance_design::SearchSpec::Method::Optimize
+                                         ? "optimising, then evaluating the chart's grid of "
+                                         : "evaluating the grid of ") +
+                             spec.name);
   const impedance_design::DesignStudy study(spec, {o.jobs, !o.no_verify});
   const std::string dir = o.out_dir.empty() ? spec.name + "-design" : o.out_dir;
   sweep::check_output_directory(dir, "-o");
@@ -52,7 +56,8 @@ int run_design(const DesignOptions& o) {
   if (ec) throw IoError("cannot create the output directory '" + dir + "': " + ec.message());
   std::vector<std::string> written;
   if (!o.no_chart) {
-    const analysis::Figure figure = impedance_design::design_chart(spec, study.grid());
+    const analysis::Figure figure = impedance_design::design_chart(
+        spec, study.grid(), study.best() ? &*study.best() : nullptr);
     for (const auto& ext : o.formats) {
       const std::string path = (std::filesystem::path(dir) / (spec.name + "." + ext)).string();
       analysis::render_figure(figure, path);

@@ -10,6 +10,7 @@ target_sources(hic_impedance_design PRIVATE
   closed_loop_bandwidth.cpp
   candidate_evaluation.cpp
   design_grid.cpp
+  design_optimizer.cpp
   contour.cpp
   design_chart.cpp
   design_scenario.cpp
@@ -17,4 +18,4 @@ target_sources(hic_impedance_design PRIVATE
   design_study.cpp
 )
 find_package(Threads REQUIRED)
-target_link_libraries(hic_impedance_design PUBLIC Threads::Threads)
+target_link_libraries(hic_impedance_design PUBLIC Threads::Threads PRIVATE NLopt::nlopt)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "algebra/duality.h"
 #include "algebra/impedance_parser.h"
@@ -41,10 +42,12 @@ CandidateEvaluator::CandidateEvaluator(const DesignSpec& spec)
   }
 }
 
-Rational CandidateEvaluator::manipulator(double x, double y) const {
+Rational CandidateEvaluator::manipulator(const std::vector<double>& values) const {
+  if (values.size() != spec_->free.size())
+    throw std::invalid_argument("a candidate needs " + std::to_string(spec_->free.size()) +
+                                " free values, got " + std::to_string(values.size()));
   scenario::ParameterMap params = spec_->base.parameters;
-  params[spec_->free[0].name] = x;
-  params[spec_->free[1].name] = y;
+  for (std::size_t k = 0; k < values.size(); ++k) params[spec_->free[k].name] = values[k];
   return parse_impedance(port_.zm_text, params);
 }
 
@@ -62,21 +65,27 @@ PairResult CandidateEvaluator::evaluate_pair(const analysis::SampledPort& port,
   PairResult r;
   // The reasons are built in detailed mode only: strings for 10^5 grid cells cost more than
   // the checks.
-  auto fail = [&](const auto& why) {
+  // Each failed constraint adds its relative excess to r.violation (at least 1 for a verdict
+  // without a size), which guides the optimiser (design_optimizer.h) back to feasibility.
+  auto fail = [&](double excess, const auto& why) {
+    r.violation += std::isfinite(excess) ? std::max(excess, 0.0) : 1.0;
     if (r.reason.empty()) r.reason = detailed ? std::string(why()) : std::string("x");
+  };
+  auto relative = [](double value, double bound) {
+    return (value - bound) / std::max(std::abs(bound), 1e-12);
   };
   const DualityResult d = check_duality(port.Ze, port.Zm, port.mode);
   r.dual = d.dual;
   r.realizable = d.realizable;
   r.continuous_stable = d.closed_loop_stable;
   r.steady_state_error = d.steady_state_error;
-  if (c.duality && !d.ok()) fail([&] { return d.reason; });
+  if (c.duality && !d.ok()) fail(1.0, [&] { return d.reason; });
   if (!d.realizable) {
-    fail([&] { return d.realizability_reason; });
+    fail(10.0, [&] { return d.realizability_reason; });
     return r;
   }
   if (!law || !plants_[environment]) {
-    fail([&] { return law ? plant_errors_[environment] : std::string("Zm cannot be realised"); });
+    fail(10.0, [&] { return law ? plant_errors_[environment] : std::string("Zm cannot be realised"); });
     return r;
   }
   // The loop from the candidate's realised law and the environment's sampled plant, and the
@@ -86,41 +95,48 @@ PairResult CandidateEvaluator::evaluate_pair(const analysis::SampledPort& port,
       analysis::sampled_data_stability(port, loop, d.closed_loop_stable);
   r.sampled_ok = s.ok();
   r.spectral_radius = s.spectral_radius;
-  if (!s.ok()) fail([&] { return s.message; });
+  if (!s.ok()) fail(1.0 + (s.spectral_radius - 1.0), [&] { return s.message; });
   if (s.ok() && s.spectral_radius > 1.0 - c.radius_margin)
-    fail([&] {
+    fail(s.spectral_radius - (1.0 - c.radius_margin), [&] {
       return "spectral radius " + std::to_string(s.spectral_radius) + " > 1 - delta = " +
              std::to_string(1.0 - c.radius_margin);
     });
   if (c.max_steady_state_error &&
       !(d.steady_state_error &&
         std::abs(*d.steady_state_error) * spec_->step <= *c.max_steady_state_error))
-    fail([] { return "steady-state error above the bound"; });
+    fail(d.steady_state_error
+             ? relative(std::abs(*d.steady_state_error) * spec_->step, *c.max_steady_state_error)
+             : 1.0,
+         [] { return "steady-state error above the bound"; });
   if (s.ok() && (detailed || (c.min_bandwidth && r.reason.empty()))) {
     r.bandwidth = closed_loop_bandwidth(loop, port.mode);
     if (c.min_bandwidth && !(r.bandwidth >= *c.min_bandwidth))
-      fail([] { return "bandwidth below the bound"; });
+      fail(relative(*c.min_bandwidth, r.bandwidth), [] { return "bandwidth below the bound"; });
   }
   if (s.ok() && (detailed || (needs_step() && r.reason.empty()))) {
     r.step = predict_step(loop, port.mode, step_horizon(s.spectral_radius));
     if (c.max_overshoot_percent && r.step->overshoot_percent > *c.max_overshoot_percent)
-      fail([] { return "overshoot above the bound"; });
+      fail(relative(r.step->overshoot_percent, std::max(*c.max_overshoot_percent, 1.0)),
+           [] { return "overshoot above the bound"; });
     if (c.max_settling_time &&
         !(r.step->settling_time && *r.step->settling_time <= *c.max_settling_time))
-      fail([] { return "settling time above the bound"; });
+      fail(r.step->settling_time ? relative(*r.step->settling_time, *c.max_settling_time) : 1.0,
+           [] { return "settling time above the bound"; });
     if (c.max_peak_force && r.step->peak_force * spec_->step > *c.max_peak_force)
-      fail([] { return "peak force above the bound"; });
+      fail(relative(r.step->peak_force * spec_->step, *c.max_peak_force),
+           [] { return "peak force above the bound"; });
   }
   r.feasible = r.reason.empty();
   if (!detailed) r.reason.clear();
   return r;
 }
 
-CandidateResult CandidateEvaluator::evaluate(double x, double y, bool detailed) const {
+CandidateResult CandidateEvaluator::evaluate(const std::vector<double>& values,
+                                             bool detailed) const {
   CandidateResult out;
-  out.values = {x, y};
+  out.values = values;
   analysis::SampledPort port = port_;
-  port.Zm = manipulator(x, y);
+  port.Zm = manipulator(values);
   const Constraints& c = spec_->constraints;
   const double T = 1.0 / spec_->sample_rate;
   std::optional<design::ZremRealization> law;
@@ -156,7 +172,13 @@ CandidateResult CandidateEvaluator::evaluate(double x, double y, bool detailed) 
     }
     out.pairs.push_back(std::move(p));
   }
-  if (c.passivity && !(out.passivity_margin >= 0.0)) out.feasible = false;
+  for (const PairResult& p : out.pairs) out.violation += p.violation;
+  if (c.passivity && !(out.passivity_margin >= 0.0)) {
+    out.feasible = false;
+    out.violation += std::isfinite(out.passivity_margin)
+                         ? -out.passivity_margin / std::max(out.required_damping, 1e-12)
+                         : 1.0;
+  }
   if (spec_->objective == Objective::PassivityMargin) {
     out.objective = out.passivity_margin;
     out.worst = 0;

@@ -1,11 +1,10 @@
 #pragma once
-// One candidate design (values of the two free parameters) against every environment of the
+// One candidate design (values of the free parameters) against every environment of the
 // range: the constraints of docs/design.md, each from the library that owns it — duality,
 // realisability, continuous stability and the step error of eqs. 7/9 (algebra/duality.h), the
 // sampled-data verdict and spectral radius of the minimal realisation (analysis/sampled_data.h),
 // the sampled step response (step_prediction.h) and the Colgate-Schenkel passivity of the
 // controller port (passivity.h).
-#include <array>
 #include <limits>
 #include <optional>
 #include <string>
@@ -29,15 +28,17 @@ struct PairResult {
   std::optional<StepPrediction> step;        // when a constraint, the objective or detail asks
   double bandwidth = kNaN;  // Hz (closed_loop_bandwidth.h), when the constraint or detail asks
   bool feasible = false;
+  double violation = 0.0;  // the failed constraints' summed relative excess (0 when feasible)
   std::string reason;  // the first failed constraint ("" when feasible); detailed mode only
 };
 
 struct CandidateResult {
-  std::array<double, 2> values{};  // the free parameters, in the file's order
+  std::vector<double> values;      // the free parameters, in the file's order
   std::vector<PairResult> pairs;   // per environment
   double required_damping = kNaN;  // N s/m, Colgate-Schenkel's right-hand side
   double passivity_margin = kNaN;  // b - required (N s/m)
   bool feasible = false;           // every pair feasible, and passive when enforced
+  double violation = 0.0;          // summed over the pairs and the passivity constraint
   double worst_radius = kNaN;      // the largest spectral radius over the environments
   int worst = -1;                  // the environment that decides the objective
   double objective = kNaN;         // NaN when infeasible (and for the passivity objective, b - req)
@@ -54,9 +55,15 @@ class CandidateEvaluator {
   double robot_mass() const { return port_.robot_mass; }
   // `detailed`: every pair's step response and failure reasons (for the table), not only
   // what feasibility and the objective need.
-  CandidateResult evaluate(double x, double y, bool detailed = false) const;
+  // `values`: one per free parameter, in the file's order (std::invalid_argument otherwise).
+  CandidateResult evaluate(const std::vector<double>& values, bool detailed = false) const;
+  // The same for a design of exactly two free parameters.
+  CandidateResult evaluate(double x, double y, bool detailed = false) const {
+    return evaluate(std::vector<double>{x, y}, detailed);
+  }
   // The manipulator impedance for the free values (the base scenario's Zm text).
-  Rational manipulator(double x, double y) const;
+  Rational manipulator(const std::vector<double>& values) const;
+  Rational manipulator(double x, double y) const { return manipulator(std::vector<double>{x, y}); }
   // Whether feasible `a` beats feasible `b` on the objective (a settling time is minimised, a
   // passivity margin maximised); NaN never beats a number. Ties keep the earlier candidate.
   bool better(const CandidateResult& a, const CandidateResult& b) const;

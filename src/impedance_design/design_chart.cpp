@@ -81,7 +81,8 @@ ChartLines chart_lines(const DesignSpec& spec, const DesignGrid& grid) {
   return lines;
 }
 
-analysis::Figure design_chart(const DesignSpec& spec, const DesignGrid& grid) {
+analysis::Figure design_chart(const DesignSpec& spec, const DesignGrid& grid,
+                              const CandidateResult* chosen) {
   const ChartLines lines = chart_lines(spec, grid);
   analysis::PlotPanel panel;
   panel.xlabel = spec.free[0].name;
@@ -125,8 +126,8 @@ analysis::Figure design_chart(const DesignSpec& spec, const DesignGrid& grid) {
         "lines lw 1 lc rgb \"#999999\""));
     first = false;
   }
-  if (grid.best) {
-    const CandidateResult& b = grid.cells[*grid.best];
+  if (chosen) {
+    const CandidateResult& b = *chosen;
     analysis::PlotSeries mark;
     mark.x = {b.values[0]};
     mark.y = {b.values[1]};
@@ -139,6 +140,12 @@ analysis::Figure design_chart(const DesignSpec& spec, const DesignGrid& grid) {
   }
   analysis::Figure figure;
   figure.title = "hic-sim design: " + spec.name;
+  for (std::size_t k = 2; k < spec.free.size(); ++k) {
+    char through[160];
+    std::snprintf(through, sizeof through, "%s %s = %.4g", k == 2 ? ", through" : ",",
+                  spec.free[k].name.c_str(), grid.through[k]);
+    figure.title += through;
+  }
   figure.width = 1000;
   figure.height = 650;
   figure.panels.push_back(std::move(panel));

@@ -22,6 +22,8 @@ struct ChartLines {
 // In the parameters' own units (a log axis is contoured in log10, then mapped back).
 ChartLines chart_lines(const DesignSpec& spec, const DesignGrid& grid);
 
-analysis::Figure design_chart(const DesignSpec& spec, const DesignGrid& grid);
+// `chosen`: the design to mark (DesignStudy::best), or none.
+analysis::Figure design_chart(const DesignSpec& spec, const DesignGrid& grid,
+                              const CandidateResult* chosen);
 
 }  // namespace hic::impedance_design

@@ -11,10 +11,13 @@
 
 namespace hic::impedance_design {
 
-DesignGrid run_grid(const CandidateEvaluator& evaluator, int threads) {
+DesignGrid run_grid(const CandidateEvaluator& evaluator, int threads,
+                    std::vector<double> through) {
   const auto start = std::chrono::steady_clock::now();
   const DesignSpec& spec = evaluator.spec();
   DesignGrid grid;
+  through.resize(spec.free.size(), 0.0);
+  grid.through = through;
   grid.x = range_values(spec.free[0], false);
   grid.y = range_values(spec.free[1], false);
   const std::size_t nx = grid.x.size(), total = nx * grid.y.size();
@@ -35,7 +38,10 @@ DesignGrid run_grid(const CandidateEvaluator& evaluator, int threads) {
           stopped = true;
           break;
         }
-        grid.cells[k] = evaluator.evaluate(grid.x[k % nx], grid.y[k / nx]);
+        std::vector<double> values = through;
+        values[0] = grid.x[k % nx];
+        values[1] = grid.y[k / nx];
+        grid.cells[k] = evaluator.evaluate(values);
       }
     } catch (...) {
       const std::lock_guard<std::mutex> lock(error_mutex);

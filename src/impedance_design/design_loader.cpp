@@ -25,7 +25,8 @@ using json::json_pointer_append;
 
 const std::vector<std::string> kTopKeys = {
     "$schema", "name",        "description", "scenario", "stage",     "axis",  "sample_rate",
-    "delay_samples", "environment", "free", "constraints", "objective", "step",  "verify"};
+    "delay_samples", "environment", "free", "search", "constraints", "objective", "step",
+    "verify"};
 
 // The name becomes file names (<name>.svg, <name>-design/): one directory entry, no more.
 void check_design_name(const JsonReader& reader, const std::string& name, const std::string& at) {
@@ -39,28 +40,36 @@ void check_design_name(const JsonReader& reader, const std::string& name, const 
                     "'-' (it names the output files)");
 }
 
+// `counted`: [low, high, count]; otherwise [low, high] (a parameter the optimiser alone searches).
 ParameterRange read_range(const JsonReader& reader, const nlohmann::json& value,
-                          const std::string& pointer, bool corners) {
+                          const std::string& pointer, bool corners, bool counted = true) {
   const JsonObject p(reader, value, pointer, {"name", "linspace", "logspace"},
                      "a parameter range");
   ParameterRange r;
   r.pointer = pointer;
   r.name = p.string("name");
+  const char* form = counted ? "[low, high, count]" : "[low, high]";
   if (p.has("linspace") == p.has("logspace"))
-    reader.fail(pointer, "give exactly one of 'linspace' or 'logspace': [low, high, count]");
+    reader.fail(pointer, std::string("give exactly one of 'linspace' or 'logspace': ") + form);
   const bool log = p.has("logspace");
   const std::string at = p.pointer(log ? "logspace" : "linspace");
-  const auto& items = reader.array(p.require(log ? "logspace" : "linspace"), at, 3);
-  if (items.size() != 3) reader.fail(at, "expected [low, high, count]");
+  const auto& items = reader.array(p.require(log ? "logspace" : "linspace"), at, 2);
+  if (items.size() != (counted ? 3u : 2u))
+    reader.fail(at, counted ? "expected [low, high, count]"
+                            : "expected [low, high]: only the chart's two axes (the first two "
+                              "free parameters) have a count");
   r.low = reader.number(items[0], json_pointer_append(at, 0));
   r.high = reader.number(items[1], json_pointer_append(at, 1));
-  const int max_points = corners ? kMaxEnvironments : kMaxGridPoints;
-  if (!items[2].is_number_integer() || items[2].get<std::int64_t>() < (corners ? 1 : 2) ||
-      items[2].get<std::int64_t>() > max_points)
-    reader.fail(json_pointer_append(at, 2), "the count is an integer in [" +
-                                                std::to_string(corners ? 1 : 2) + ", " +
-                                                std::to_string(max_points) + "]");
-  r.points = static_cast<int>(items[2].get<std::int64_t>());
+  r.points = 0;
+  if (counted) {
+    const int max_points = corners ? kMaxEnvironments : kMaxGridPoints;
+    if (!items[2].is_number_integer() || items[2].get<std::int64_t>() < (corners ? 1 : 2) ||
+        items[2].get<std::int64_t>() > max_points)
+      reader.fail(json_pointer_append(at, 2), "the count is an integer in [" +
+                                                  std::to_string(corners ? 1 : 2) + ", " +
+                                                  std::to_string(max_points) + "]");
+    r.points = static_cast<int>(items[2].get<std::int64_t>());
+  }
   if (!(r.low < r.high)) reader.fail(at, "expected low < high");
   if (log && r.low <= 0.0) reader.fail(at, "logspace needs low > 0");
   r.spacing = log ? Spacing::Logarithmic : Spacing::Linear;
@@ -107,16 +116,44 @@ void read_environment(const JsonObject& top, DesignSpec& spec) {
 void read_free(const JsonObject& top, DesignSpec& spec) {
   const JsonReader& reader = top.reader();
   const auto& list = reader.array(top.require("free"), top.pointer("free"), 1);
-  if (list.size() != 2)
+  if (list.size() < 2 || list.size() > static_cast<std::size_t>(kMaxFreeParameters))
     reader.fail(top.pointer("free"),
-                "expected two free parameters (the chart's x and y axes), got " +
-                    std::to_string(list.size()) +
-                    "; a bounded optimiser for more is not implemented (docs/design.md)");
-  for (std::size_t i = 0; i < list.size(); ++i)
+                "expected 2 to " + std::to_string(kMaxFreeParameters) +
+                    " free parameters (the first two are the chart's x and y axes), got " +
+                    std::to_string(list.size()));
+  for (std::size_t i = 0; i < list.size(); ++i) {
     spec.free.push_back(read_range(reader, list[i], json_pointer_append(top.pointer("free"), i),
-                                   false));
-  if (spec.free[0].name == spec.free[1].name)
-    reader.fail(spec.free[1].pointer, "'" + spec.free[1].name + "' is free twice");
+                                   false, i < 2));
+    for (std::size_t k = 0; k < i; ++k)
+      if (spec.free[k].name == spec.free[i].name)
+        reader.fail(spec.free[i].pointer, "'" + spec.free[i].name + "' is free twice");
+  }
+}
+
+void read_search(const JsonObject& top, DesignSpec& spec) {
+  SearchSpec& search = spec.search;
+  const bool many = spec.free.size() > 2;
+  search.method = many ? SearchSpec::Method::Optimize : SearchSpec::Method::Grid;
+  search.pointer = top.pointer("search");
+  if (!top.has("search")) return;
+  const JsonReader& reader = top.reader();
+  const JsonObject o(reader, top.require("search"), top.pointer("search"),
+                     {"method", "evaluations", "tolerance"}, "the search");
+  search.method = o.choice_or("method", {"grid", "optimize"}, many ? 1 : 0) == 0
+                      ? SearchSpec::Method::Grid
+                      : SearchSpec::Method::Optimize;
+  if (many && search.method == SearchSpec::Method::Grid)
+    reader.fail(o.pointer("method"), "a grid searches the chart's two axes only; " +
+                                         std::to_string(spec.free.size()) +
+                                         " free parameters need \"optimize\"");
+  search.evaluations = static_cast<int>(
+      o.integer_or("evaluations", search.evaluations, 10, kMaxEvaluations));
+  search.tolerance = o.number_or("tolerance", search.tolerance, NumberRule::Positive);
+  if (search.tolerance >= 0.1)
+    reader.fail(o.pointer("tolerance"), "the relative tolerance is in (0, 0.1)");
+  if (search.method == SearchSpec::Method::Grid && (o.has("evaluations") || o.has("tolerance")))
+    reader.fail(o.pointer(o.has("evaluations") ? "evaluations" : "tolerance"),
+                "'evaluations' and 'tolerance' are the optimiser's (\"method\": \"optimize\")");
 }
 
 void read_constraints(const JsonObject& top, DesignSpec& spec) {
@@ -274,6 +311,7 @@ DesignSpec parse_design(const nlohmann::json& document, const std::string& file_
   spec.axis = static_cast<int>(top.integer_or("axis", 1, 1, 64));
   read_environment(top, spec);
   read_free(top, spec);
+  read_search(top, spec);
   read_constraints(top, spec);
   read_options(top, spec);
   check_names(top, spec);

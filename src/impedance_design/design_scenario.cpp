@@ -11,11 +11,11 @@
 
 namespace hic::impedance_design {
 
-nlohmann::json design_scenario_document(const DesignSpec& spec, const std::array<double, 2>& values,
+nlohmann::json design_scenario_document(const DesignSpec& spec, const std::vector<double>& values,
                                         const EnvironmentCase* environment) {
   nlohmann::json doc = spec.scenario_document;
   std::string what;
-  for (std::size_t k = 0; k < 2; ++k) {
+  for (std::size_t k = 0; k < values.size(); ++k) {
     doc["parameters"][spec.free[k].name] = values[k];
     what += (k ? ", " : "") + spec.free[k].name + " = " + format_shortest(values[k]);
   }

@@ -3,8 +3,8 @@
 // parameters' values, the design's controller rate and, for a verification run, one environment
 // of the range (its parameters, or its impedance as the port's Ze) without the port
 // environment's sources v_e, F_e.
-#include <array>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -15,7 +15,7 @@ namespace hic::impedance_design {
 
 // `environment` null: the base scenario's own environment. Throws InputError when a listed
 // impedance is to be simulated on a plant that is not a one-DOF port.
-nlohmann::json design_scenario_document(const DesignSpec& spec, const std::array<double, 2>& values,
+nlohmann::json design_scenario_document(const DesignSpec& spec, const std::vector<double>& values,
                                         const EnvironmentCase* environment = nullptr);
 
 // Writes `text` to `path` under a temporary name, then renames it (nothing half-written).

@@ -15,12 +15,24 @@ namespace hic::impedance_design {
 
 enum class Spacing { Linear, Logarithmic };
 
-// One scenario parameter varied over [low, high] in `points` values.
+// One scenario parameter varied over [low, high] in `points` values (`points` is 0 for a free
+// parameter the optimiser alone searches: it is not an axis of the chart).
 struct ParameterRange {
   std::string name;
   double low = 0.0, high = 0.0;
   Spacing spacing = Spacing::Linear;
   int points = 2;
+  std::string pointer;
+};
+
+// How the free parameters are searched (docs/design.md, "Search"): the chart's grid over the
+// first two, or a bounded optimiser over all of them (NLopt's DIRECT-L, then Subplex from its
+// best point) followed by the chart's grid through the optimum.
+struct SearchSpec {
+  enum class Method { Grid, Optimize };
+  Method method = Method::Grid;  // Optimize when more than two parameters are free
+  int evaluations = 3000;        // the optimiser's budget of candidate evaluations
+  double tolerance = 1e-6;       // relative step in the free parameters at which it stops
   std::string pointer;
 };
 
@@ -67,7 +79,8 @@ struct DesignSpec {
   double sample_rate = scenario::ControllerSpec{}.sample_rate;  // Hz (replaces the scenario's)
   int delay_samples = 0;              // whole samples between measurement and actuation
   EnvironmentRange environment;
-  std::vector<ParameterRange> free;   // exactly two: the chart's x and y axes
+  std::vector<ParameterRange> free;   // two or more: the first two are the chart's x and y axes
+  SearchSpec search;
   Constraints constraints;
   Objective objective = Objective::SettlingEstimate;
   double step = 1.0;  // amplitude of the step (N or m/s) for e_ss, overshoot, peak force

@@ -11,14 +11,59 @@
 namespace hic::impedance_design {
 
 DesignStudy::DesignStudy(const DesignSpec& spec, const StudyOptions& options)
-    : spec_(&spec), evaluator_(spec), grid_(run_grid(evaluator_, options.threads)) {
-  if (!grid_.best) return;
-  const CandidateResult& b = grid_.cells[*grid_.best];
-  best_ = evaluator_.evaluate(b.values[0], b.values[1], true);
-  const std::size_t i = *grid_.best % grid_.x.size(), j = *grid_.best / grid_.x.size();
-  if (i == 0 || j == 0 || i + 1 == grid_.x.size() || j + 1 == grid_.y.size())
-    warnings_.push_back("the chosen design lies on the edge of the free parameters' grid: a "
-                        "better one may lie outside it (widen the ranges)");
+    : spec_(&spec), evaluator_(spec) {
+  std::vector<double> through;
+  for (const auto& r : spec.free) through.push_back(range_point(r, 0.5));
+  if (spec.search.method == SearchSpec::Method::Optimize) {
+    optimizer_ = optimize_design(evaluator_);
+    interrupted_ = optimizer_->interrupted;
+    if (interrupted_) return;
+    if (optimizer_->best) through = optimizer_->best->values;
+  }
+  grid_ = run_grid(evaluator_, options.threads, through);
+  interrupted_ = grid_.interrupted;
+  if (interrupted_) return;
+  choose_best();
+  if (!best_) return;
+  warn_on_edges();
+  verify(options);
+}
+
+// The optimiser's best, or the grid's when better (or when there is no optimiser): both are
+// candidates of the same evaluator, so either is a valid answer; ties keep the optimiser's.
+void DesignStudy::choose_best() {
+  const CandidateResult* pick = nullptr;
+  if (optimizer_ && optimizer_->best) {
+    pick = &*optimizer_->best;
+    found_by_ = "optimizer";
+  }
+  if (grid_.best && (!pick || evaluator_.better(grid_.cells[*grid_.best], *pick))) {
+    pick = &grid_.cells[*grid_.best];
+    found_by_ = "grid";
+  }
+  if (pick) best_ = evaluator_.evaluate(pick->values, true);
+}
+
+void DesignStudy::warn_on_edges() {
+  const DesignSpec& spec = *spec_;
+  if (std::string(found_by_) == "grid") {
+    const std::size_t i = *grid_.best % grid_.x.size(), j = *grid_.best / grid_.x.size();
+    if (i == 0 || j == 0 || i + 1 == grid_.x.size() || j + 1 == grid_.y.size())
+      warnings_.push_back("the chosen design lies on the edge of the free parameters' grid: a "
+                          "better one may lie outside it (widen the ranges)");
+    return;
+  }
+  for (std::size_t k = 0; k < spec.free.size(); ++k) {
+    const double u = range_fraction(spec.free[k], best_->values[k]);
+    if (u <= 1e-6 || u >= 1.0 - 1e-6)
+      warnings_.push_back("the chosen design lies on the " + std::string(u < 0.5 ? "lower" : "upper") +
+                          " bound of '" + spec.free[k].name +
+                          "': a better one may lie outside it (widen the range)");
+  }
+}
+
+void DesignStudy::verify(const StudyOptions& options) {
+  const DesignSpec& spec = *spec_;
   if (options.verify && spec.verify && spec.delay_samples > 0) {
     warnings_.push_back("not verified by simulation: the simulator has no loop delay, the "
                         "design has " + std::to_string(spec.delay_samples) + " samples");
@@ -100,7 +145,8 @@ nlohmann::json DesignStudy::report_json() const {
   j["sample_rate"] = s.sample_rate;
   j["delay_samples"] = s.delay_samples;
   j["robot_mass"] = evaluator_.robot_mass();
-  j["free"] = nlohmann::json::array({range_json(s.free[0]), range_json(s.free[1])});
+  j["free"] = nlohmann::json::array();
+  for (const auto& r : s.free) j["free"].push_back(range_json(r));
   nlohmann::json envs = nlohmann::json::array();
   for (const auto& e : evaluator_.environments()) {
     nlohmann::json ej = nlohmann::json::object();
@@ -115,15 +161,27 @@ nlohmann::json DesignStudy::report_json() const {
   grid["candidates"] = grid_.cells.size();
   grid["feasible"] = grid_.feasible;
   grid["seconds"] = grid_.seconds;
+  nlohmann::json through = nlohmann::json::object();
+  for (std::size_t k = 2; k < s.free.size(); ++k) through[s.free[k].name] = grid_.through[k];
+  grid["through"] = through;
   j["grid"] = grid;
+  nlohmann::json search = nlohmann::json::object();
+  search["method"] = optimizer_ ? "optimize" : "grid";
+  if (optimizer_) {
+    search["algorithm"] = "NLopt DIRECT-L, then Subplex";
+    search["evaluations"] = optimizer_->evaluations;
+    search["feasible"] = optimizer_->feasible;
+    search["seconds"] = optimizer_->seconds;
+  }
+  search["found_by"] = best_ ? nlohmann::json(found_by_) : nlohmann::json(nullptr);
+  j["search"] = search;
   if (!best_) {
     j["best"] = nullptr;
   } else {
     const CandidateResult& b = *best_;
     nlohmann::json bj = nlohmann::json::object();
-    bj[s.free[0].name] = b.values[0];
-    bj[s.free[1].name] = b.values[1];
-    bj["Zm"] = evaluator_.manipulator(b.values[0], b.values[1]).to_string();
+    for (std::size_t k = 0; k < s.free.size(); ++k) bj[s.free[k].name] = b.values[k];
+    bj["Zm"] = evaluator_.manipulator(b.values).to_string();
     bj["objective"] = number_or_null(b.objective);
     bj["worst_environment"] = evaluator_.environments()[static_cast<std::size_t>(b.worst)].label;
     nlohmann::json pj = nlohmann::json::object();
@@ -176,15 +234,26 @@ std::string DesignStudy::report_text() const {
   out << "\ngrid: " << grid_.x.size() << " " << s.free[0].name << " x " << grid_.y.size() << " "
       << s.free[1].name << " against " << evaluator_.environments().size()
       << " environments: " << grid_.feasible << " of " << grid_.cells.size()
-      << " candidates feasible (" << cell(grid_.seconds, 3) << " s)\n";
+      << " candidates feasible (" << cell(grid_.seconds, 3) << " s)";
+  for (std::size_t k = 2; k < s.free.size(); ++k)
+    out << (k == 2 ? ", through " : ", ") << s.free[k].name << " = "
+        << format_shortest(grid_.through[k]);
+  out << '\n';
+  if (optimizer_)
+    out << "optimizer (NLopt DIRECT-L, then Subplex) over " << s.free.size()
+        << " free parameters: " << optimizer_->feasible << " of " << optimizer_->evaluations
+        << " candidates feasible (" << cell(optimizer_->seconds, 3) << " s)\n";
   if (!best_) {
     out << "NO FEASIBLE DESIGN: no candidate meets every constraint for every environment\n";
     return out.str();
   }
   const CandidateResult& b = *best_;
-  out << "chosen: " << s.free[0].name << " = " << format_shortest(b.values[0]) << ", "
-      << s.free[1].name << " = " << format_shortest(b.values[1]) << "  (Zm = "
-      << evaluator_.manipulator(b.values[0], b.values[1]).to_string() << ")\n";
+  out << "chosen";
+  if (optimizer_) out << " (by the " << found_by_ << ")";
+  out << ": ";
+  for (std::size_t k = 0; k < s.free.size(); ++k)
+    out << (k ? ", " : "") << s.free[k].name << " = " << format_shortest(b.values[k]);
+  out << "  (Zm = " << evaluator_.manipulator(b.values).to_string() << ")\n";
   out << "objective " << to_string(s.objective) << ": " << cell(b.objective) << " (worst: "
       << evaluator_.environments()[static_cast<std::size_t>(b.worst)].label << ")\n";
   if (s.constraints.show_passivity) {

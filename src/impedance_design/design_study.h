@@ -1,5 +1,7 @@
 #pragma once
-// A design study from file to answer (docs/design.md): the grid search, the chosen design
+// A design study from file to answer (docs/design.md): the search (the optimiser over every
+// free parameter when the file asks for it, then the chart's grid through its optimum), the
+// chosen design
 // evaluated in detail per environment, its verification by simulation, and the report
 // (text table and JSON) that `hic-sim design` and hicsim.design print.
 #include <optional>
@@ -10,6 +12,7 @@
 
 #include "impedance_design/candidate_evaluation.h"
 #include "impedance_design/design_grid.h"
+#include "impedance_design/design_optimizer.h"
 #include "impedance_design/design_verification.h"
 
 namespace hic::impedance_design {
@@ -25,12 +28,14 @@ class DesignStudy {
   const DesignSpec& spec() const { return *spec_; }
   const CandidateEvaluator& evaluator() const { return evaluator_; }
   const DesignGrid& grid() const { return grid_; }
+  // The optimiser's search (none for a grid search).
+  const std::optional<OptimizerResult>& optimizer() const { return optimizer_; }
   const std::optional<CandidateResult>& best() const { return best_; }  // in detail
   const std::vector<VerifiedRun>& verification() const { return verification_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
   bool feasible() const { return best_.has_value(); }
-  // Stopped by a stop request during the grid (design_grid.h): no best design, no verification.
-  bool interrupted() const { return grid_.interrupted; }
+  // Stopped by a stop request during the search: no best design, no verification.
+  bool interrupted() const { return interrupted_; }
 
   nlohmann::json report_json() const;
   std::string report_text() const;
@@ -40,10 +45,17 @@ class DesignStudy {
  private:
   const DesignSpec* spec_;
   CandidateEvaluator evaluator_;
+  std::optional<OptimizerResult> optimizer_;
   DesignGrid grid_;
+  bool interrupted_ = false;
   std::optional<CandidateResult> best_;
+  const char* found_by_ = "";  // "grid" or "optimizer"
   std::vector<VerifiedRun> verification_;
   std::vector<std::string> warnings_;
+
+  void choose_best();
+  void warn_on_edges();
+  void verify(const StudyOptions& options);
 };
 
 }  // namespace hic::impedance_design

@@ -28,6 +28,24 @@ expect_exit 0 "$D/position_resistive_range.json" -o pos2 --json --no-verify --fo
 $PY -c "import json,sys; r=json.load(open(sys.argv[1])); assert r['verification']==[]" "$WORK/out" ||
   fail "--json is not the report"
 
+# Three free parameters: the optimiser, then the chart's (B, K) plane through its M.
+expect_exit 0 "$D/position_resistive_mass_damping_stiffness.json" -o three --json --format svg -j 2
+$PY - "$WORK/out" three/position_resistive_mass_damping_stiffness.scenario.json <<'PY' || fail "three"
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["search"]["method"] == "optimize" and 0 < r["search"]["evaluations"] <= 3000, r["search"]
+assert [f["name"] for f in r["free"]] == ["B", "K", "M"], r["free"]
+best = r["best"]
+assert all(e["feasible"] for e in best["environments"])
+assert set(r["grid"]["through"]) == {"M"}, r["grid"]
+assert all(v["agrees"] for v in r["verification"]) and len(r["verification"]) == 4
+params = json.load(open(sys.argv[2]))["parameters"]
+assert [params[n] for n in "BKM"] == [best[n] for n in "BKM"], params
+PY
+[ -s three/position_resistive_mass_damping_stiffness.svg ] || fail "no chart for three"
+grep -q "through M = " three/position_resistive_mass_damping_stiffness.svg ||
+  fail "the chart's title does not name the plane"
+
 # No feasible design: exit 1, and no scenario written.
 $PY - "$D/position_resistive_range.json" infeasible.json "$SRC" <<'PY'
 import json, sys

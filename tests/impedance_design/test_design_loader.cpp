@@ -78,7 +78,7 @@ TEST(DesignLoader, ErrorsArePlaced) {
 
   doc = force_design();
   doc["free"].erase(1);
-  EXPECT_NE(error_of(doc).find("/free: expected two free parameters"), std::string::npos)
+  EXPECT_NE(error_of(doc).find("/free: expected 2 to 8 free parameters"), std::string::npos)
       << error_of(doc);
 
   doc = force_design();
@@ -94,6 +94,59 @@ TEST(DesignLoader, ErrorsArePlaced) {
   doc = force_design();
   doc["environment"] = nlohmann::json::parse(R"({"impedances": ["b + k/s +"]})");
   EXPECT_NE(error_of(doc).find("/environment/impedances/0"), std::string::npos) << error_of(doc);
+}
+
+// More than two free parameters: the optimiser searches them, the chart's grid the first two.
+TEST(DesignLoader, ThreeFreeParametersAreOptimized) {
+  auto doc = testing::position_design_three();
+  const DesignSpec spec = parse(doc);
+  ASSERT_EQ(spec.free.size(), 3u);
+  EXPECT_EQ(spec.search.method, SearchSpec::Method::Optimize);
+  EXPECT_EQ(spec.free[2].points, 0);
+  EXPECT_EQ(spec.free[2].spacing, Spacing::Logarithmic);
+  EXPECT_EQ(spec.search.evaluations, SearchSpec{}.evaluations);
+
+  doc["search"] = nlohmann::json::parse(R"({"method": "grid"})");
+  EXPECT_NE(error_of(doc).find("/search/method: a grid searches the chart's two axes only"),
+            std::string::npos) << error_of(doc);
+
+  doc = testing::position_design_three();
+  doc["free"][2]["logspace"] = {0.2, 5, 10};
+  EXPECT_NE(error_of(doc).find("/free/2/logspace: expected [low, high]"), std::string::npos)
+      << error_of(doc);
+
+  doc = testing::position_design_three();
+  doc["free"][2]["name"] = "B";
+  EXPECT_NE(error_of(doc).find("/free/2: 'B' is free twice"), std::string::npos) << error_of(doc);
+
+  doc = testing::position_design_three();
+  doc["search"] = nlohmann::json::parse(R"({"evaluations": 5})");
+  EXPECT_NE(error_of(doc).find("/search/evaluations"), std::string::npos) << error_of(doc);
+
+  doc = testing::position_design_three();
+  doc["search"] = nlohmann::json::parse(R"({"tolerance": 0.5})");
+  EXPECT_NE(error_of(doc).find("/search/tolerance: the relative tolerance is in (0, 0.1)"),
+            std::string::npos) << error_of(doc);
+
+  doc = testing::position_design_three();
+  for (int i = 0; i < 6; ++i) doc["free"].push_back(doc["free"][2]);
+  EXPECT_NE(error_of(doc).find("/free: expected 2 to 8 free parameters"), std::string::npos)
+      << error_of(doc);
+}
+
+TEST(DesignLoader, TheOptimizerIsAskedForOrNot) {
+  auto doc = force_design();
+  EXPECT_EQ(parse(doc).search.method, SearchSpec::Method::Grid);
+  doc["search"] = nlohmann::json::parse(R"({"method": "optimize", "evaluations": 500})");
+  const DesignSpec spec = parse(doc);
+  EXPECT_EQ(spec.search.method, SearchSpec::Method::Optimize);
+  EXPECT_EQ(spec.search.evaluations, 500);
+  doc["search"] = nlohmann::json::parse(R"({"evaluations": 500})");
+  EXPECT_NE(error_of(doc).find("/search/evaluations: 'evaluations' and 'tolerance' are the "
+                               "optimiser's"),
+            std::string::npos) << error_of(doc);
+  doc["search"] = nlohmann::json::parse(R"({"method": "anneal"})");
+  EXPECT_NE(error_of(doc).find("/search/method"), std::string::npos) << error_of(doc);
 }
 
 }  // namespace

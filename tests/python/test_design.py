@@ -15,12 +15,14 @@ import hicsim
 from conftest import SCENARIOS, cli
 
 POSITION = SCENARIOS / "designs" / "position_resistive_range.json"
+THREE = SCENARIOS / "designs" / "position_resistive_mass_damping_stiffness.json"
 
 
 def without_wall_time(report):
     """The report but for the grid's wall time and the CLI's list of the files it wrote."""
     report = json.loads(json.dumps(report))
     del report["grid"]["seconds"]
+    report["search"].pop("seconds", None)
     report.pop("outputs", None)
     return report
 
@@ -88,6 +90,47 @@ def test_ctrl_c_stops_the_grid(tmp_path):
     document = json.loads(POSITION.read_text())
     document["scenario"] = str(SCENARIOS / "fig5_resistive_position.json")
     document["free"][0]["linspace"] = [2, 400, 2000]  # ~2 min of grid: only the signal ends it
+    sent = []
+
+    def send():
+        sent.append(time.perf_counter())
+        os.kill(os.getpid(), signal.SIGINT)
+
+    timer = threading.Timer(0.3, send)
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt) as caught:
+            hicsim.design(document, jobs=2)
+        latency = time.perf_counter() - sent[0]
+    finally:
+        timer.cancel()
+        timer.join()
+    assert caught.value.partial_result is None
+    assert latency < 0.5, f"KeyboardInterrupt {latency:.3f} s after the signal"
+
+
+def test_three_free_parameters(tmp_path):
+    result = hicsim.design(THREE, jobs=2, verify=False)
+    done = cli("design", THREE, "--json", "--no-chart", "--no-verify", "-o", tmp_path / "out")
+    assert done.returncode == 0, done.stderr
+    assert without_wall_time(result.report) == without_wall_time(json.loads(done.stdout))
+    assert result.free == ["B", "K", "M"]
+    assert result.report["search"]["method"] == "optimize"
+    assert (result.x_name, result.y_name) == ("B", "K")
+    # The chart is the (B, K) plane through the chosen M (the optimiser's, unless a cell of
+    # that plane is better still).
+    assert list(result.through) == ["M"]
+    if result.report["search"]["found_by"] == "optimizer":
+        assert result.through["M"] == result.best["M"]
+    params = result.scenario.to_dict()["parameters"]
+    assert [params[n] for n in result.free] == [result.best[n] for n in result.free]
+    assert hicsim.run(result.scenario).ok
+
+
+def test_ctrl_c_stops_the_optimizer():
+    document = json.loads(THREE.read_text())
+    document["scenario"] = str(SCENARIOS / "fig5_resistive_position.json")
+    document["search"] = {"method": "optimize", "evaluations": 100000, "tolerance": 1e-12}
     sent = []
 
     def send():
