@@ -484,6 +484,7 @@ std::vector<ScenarioPort> scenario_ports(const engine::Model& model) {
       p.mode = axis.mode;
       p.sample_rate = s.controller.sample_rate;
       p.method = s.controller.zrem;
+      p.delay_samples = s.controller.delay_samples;
       ports.push_back({stage.name, static_cast<int>(i) + 1, std::move(p)});
     }
   }

@@ -5,7 +5,7 @@
 // x, v, F sampled at t_k under the held u_{k-1}; the outer loop realised exactly as
 // design/zrem_realization.h does (M, K0 on position, the discrete `rest` filter); the inner loop
 // u_k = m_r a_k + F_k (eq. 3). The discrete closed loop is xi_{k+1} = Phi xi_k + Gamma w_k with
-// xi = [x, v, Zr states, rest-filter states, delayed actuations (design studies only),
+// xi = [x, v, Zr states, rest-filter states, delayed actuations (a loop delay),
 // u_{k-1} (only when Me != 0)] and commands
 // w = [x_m, v_m, dv_m/dt, F_m].
 #include <complex>
@@ -43,8 +43,8 @@ struct SampledPort {
   double sample_rate = scenario::ControllerSpec{}.sample_rate;  // Hz
   scenario::ControllerSpec::Discretization method =
       scenario::ControllerSpec::Discretization::Tustin;
-  // Whole samples between a measurement and the actuation it computes (design studies,
-  // docs/design.md; the simulator itself acts at once: 0). Each adds one state u_{k-j}.
+  // Whole samples between a measurement and the actuation it computes (the scenario's
+  // controller.delay_samples, or a design study's). Each adds one state u_{k-j}.
   int delay_samples = 0;
 };
 

@@ -20,6 +20,7 @@ target_sources(hic_engine PRIVATE
   compile.cpp
   controller.cpp
   hic_controller.cpp
+  actuation_delay.cpp
   joint_space_controller.cpp
   run_data.cpp
   stage_metrics.cpp

@@ -2,12 +2,15 @@
 
 namespace hic::engine {
 
-HicController::HicController(plants::ControlledPlant& plant, engine::StageMachine& machine)
+HicController::HicController(plants::ControlledPlant& plant, engine::StageMachine& machine,
+                             int delay_samples)
     : plant_(plant),
       machine_(machine),
       n_(plant.axes()),
       metrics_(n_),
-      samples_(static_cast<std::size_t>(n_)) {}
+      samples_(static_cast<std::size_t>(n_)) {
+  if (delay_samples > 0) delay_.emplace(n_, delay_samples);
+}
 
 void HicController::control(double t, std::size_t visit, const double* y,
                             const plants::Sensors& sensors, engine::AxisCommandValues* commands,
@@ -18,7 +21,12 @@ void HicController::control(double t, std::size_t visit, const double* y,
     const control::AxisInputs in{sensors.x[i], sensors.v[i], sensors.F[i], c.xm, c.vm, c.am, c.Fm};
     a[i] = machine_.law(i).acceleration(in);
   }
-  plant_.actuate(t, y, a, sensors);
+  if (delay_) {
+    const ActuationDelay::Inputs late = delay_->shift(a, sensors);
+    plant_.actuate(t, y, late.a, *late.sensors);
+  } else {
+    plant_.actuate(t, y, a, sensors);
+  }
   for (int i = 0; i < n_; ++i) {
     const engine::AxisCommandValues& c = commands[i];
     samples_[static_cast<std::size_t>(i)] = {machine_.mode(i), sensors.x[i], c.xm,  sensors.v[i],

@@ -11,6 +11,7 @@
 #include "json/json_document.h"
 #include "json/json_fields.h"
 #include "json/json_pointer.h"
+#include "scenario/input_limits.h"
 #include "scenario_loader/scenario_loader.h"
 #include "sweep/grid_spacing.h"
 
@@ -200,7 +201,9 @@ void read_options(const JsonObject& top, DesignSpec& spec) {
   const JsonReader& reader = top.reader();
   spec.sample_rate = top.number_or("sample_rate", spec.base.controller.sample_rate,
                                    NumberRule::Positive);
-  spec.delay_samples = static_cast<int>(top.integer_or("delay_samples", 0, 0, kMaxDelaySamples));
+  // Default: the base scenario's own loop delay.
+  spec.delay_samples = static_cast<int>(top.integer_or(
+      "delay_samples", spec.base.controller.delay_samples, 0, scenario::kMaxDelaySamples));
   spec.step = top.number_or("step", 1.0, NumberRule::Positive);
   if (top.has("objective")) {
     const JsonObject o(reader, top.require("objective"), top.pointer("objective"),

@@ -19,9 +19,6 @@ DesignSpec parse_design(const nlohmann::json& document, const std::string& file_
 // Largest number of candidates (free-parameter grid points) and of environments.
 inline constexpr int kMaxGridPoints = 2000;    // per free parameter
 inline constexpr int kMaxEnvironments = 1000;
-// Each sample of delay is a state of the sampled loop, whose Kalman decomposition is cubic in
-// the states: 50 samples (50 ms at 1 kHz) keep one evaluation in milliseconds.
-inline constexpr int kMaxDelaySamples = 50;
 // Free parameters of one design, and the optimiser's evaluation budget: DIRECT-L's cost grows
 // fast with the dimension, and 10^5 evaluations is minutes for a many-environment range.
 inline constexpr int kMaxFreeParameters = 8;

@@ -20,6 +20,8 @@ nlohmann::json design_scenario_document(const DesignSpec& spec, const std::vecto
     what += (k ? ", " : "") + spec.free[k].name + " = " + format_shortest(values[k]);
   }
   doc["controller"]["sample_rate"] = spec.sample_rate;
+  if (spec.delay_samples > 0 || doc["controller"].contains("delay_samples"))
+    doc["controller"]["delay_samples"] = spec.delay_samples;
   if (environment) {
     for (const auto& [name, value] : environment->values) doc["parameters"][name] = value;
     // The prediction is the response to the command alone (v_e = F_e = 0): a verification run

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <variant>
 
 #include "analysis/format_shortest.h"
 #include "common/text_table.h"
@@ -64,9 +65,11 @@ void DesignStudy::warn_on_edges() {
 
 void DesignStudy::verify(const StudyOptions& options) {
   const DesignSpec& spec = *spec_;
-  if (options.verify && spec.verify && spec.delay_samples > 0) {
-    warnings_.push_back("not verified by simulation: the simulator has no loop delay, the "
-                        "design has " + std::to_string(spec.delay_samples) + " samples");
+  if (options.verify && spec.verify && spec.delay_samples > 0 &&
+      !std::holds_alternative<scenario::PortPlant>(spec.base.plant)) {
+    warnings_.push_back("not verified by simulation: a loop delay is simulated on port plants "
+                        "only, the design has " + std::to_string(spec.delay_samples) +
+                        " samples on another plant");
   } else if (options.verify && spec.verify) {
     verification_ = verify_design(evaluator_, *best_);
     for (auto& w : verification_warnings(verification_, spec.verify_tolerance))

@@ -67,6 +67,9 @@ struct ControllerSpec {
   Kind kind = Kind::Hic;
   double sample_rate = 1000.0;                   // Hz
   Discretization zrem = Discretization::Tustin;  // how Zrem becomes a discrete filter
+  // Hic on a port plant: whole samples between a measurement and the actuation computed from
+  // it (engine/actuation_delay.h); the sampled-data analysis models the same delay.
+  int delay_samples = 0;
   // Vsmfc and ComputedTorque (revolute-prismatic arm only): one entry per joint.
   std::vector<JointTrackingSpec> joints;
   // Vsmfc: the bounds, given or derived from `range` (exactly one of the two in the file).

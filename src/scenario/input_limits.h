@@ -26,4 +26,9 @@ inline constexpr std::int64_t kMaxSeed = INT64_MAX;
 // once per character): the same bound as parameter and latch names, expr::kMaxNameLength.
 inline constexpr std::size_t kMaxScenarioNameLength = 100;
 
+// controller.delay_samples (and a design file's delay_samples): each sample of delay is a
+// state of the sampled loop, whose Kalman decomposition is cubic in the states; 50 samples
+// (50 ms at 1 kHz) keep one analysis in milliseconds.
+inline constexpr std::int64_t kMaxDelaySamples = 50;
+
 }  // namespace hic::scenario

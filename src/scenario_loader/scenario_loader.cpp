@@ -155,13 +155,21 @@ void read_settings(const json::JsonObject& top, Scenario& scenario) {
                                   scenario);
   } else if (top.has("controller")) {
     const json::JsonObject c(reader, top.require("controller"), top.pointer("controller"),
-                       {"type", "sample_rate", "zrem_discretization"}, "the controller");
+                       {"type", "sample_rate", "zrem_discretization", "delay_samples"}, "the controller");
     c.choice_or("type", {"hic"}, 0);
     scenario.controller.kind = ControllerSpec::Kind::Hic;
     scenario.controller.sample_rate = c.number_or("sample_rate", ControllerSpec{}.sample_rate, json::NumberRule::Positive);
     scenario.controller.zrem = c.choice_or("zrem_discretization", {"tustin", "zoh"}, 0) == 0
                                    ? ControllerSpec::Discretization::Tustin
                                    : ControllerSpec::Discretization::Zoh;
+    scenario.controller.delay_samples = static_cast<int>(
+        c.integer_or("delay_samples", 0, 0, scenario::kMaxDelaySamples));
+    // The delay holds the inner loop's inputs (engine/actuation_delay.h): the delayed
+    // actuation for a port, whose u = m_r a + F reads nothing else; not for a plant whose
+    // inner loop also reads the present state.
+    if (scenario.controller.delay_samples > 0 &&
+        !std::holds_alternative<scenario::PortPlant>(scenario.plant))
+      reader.fail(c.pointer("delay_samples"), "a loop delay is simulated on a port plant only");
   }
   if (top.has("solver")) {
     const json::JsonObject s(reader, top.require("solver"), top.pointer("solver"),

@@ -4,10 +4,15 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <fstream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
 
 #include <Eigen/Eigenvalues>
 
 #include "algebra/impedance_parser.h"
+#include "common/error.h"
 #include "analysis/closed_loop.h"
 #include "analysis/sampled_data.h"
 #include "sampled_port.h"
@@ -197,6 +202,88 @@ TEST(SampledData, VerdictAgreesWithTheSimulation) {
   EXPECT_GT(low.range(5.0, 6.0), 1.5 * low.range(0.5, 1.0));
   const ForceRecorder high = simulate(1300.0);
   EXPECT_LT(high.range(5.0, 6.0), 0.67 * high.range(0.5, 1.0));
+}
+
+// A loop delay (controller.delay_samples, engine/actuation_delay.h) in the simulator is the
+// delay of the sampled loop: the force of Fig. 2(c) at every sample, from the loop's Phi, Gamma
+// and CF driven by the trace's own F_m, equals the simulated one with 0 and with 3 samples of
+// delay (exact ZOH on both sides: 1e-9 N against a 10 N step), and the delay changes the
+// response by far more than that.
+struct SampleRecorder : engine::TraceSink {
+  std::size_t f = 0, fm = 0;
+  std::vector<double> F, Fm;
+  void row(double, std::string_view, const double* values) override {
+    F.push_back(values[f]);
+    Fm.push_back(values[fm]);
+  }
+};
+
+SampleRecorder simulate_fig2(int delay) {
+  auto doc = nlohmann::json::parse(std::ifstream(HIC_SOURCE_DIR "/scenarios/fig2_capacitive.json"));
+  doc["duration"] = 0.4;
+  doc["controller"]["delay_samples"] = delay;
+  doc.erase("output");
+  const auto s = std::make_shared<const scenario::Scenario>(
+      scenario_loader::parse_scenario(doc, "fig2_capacitive.json"));
+  engine::Simulation simulation(s);
+  SampleRecorder rec;
+  const auto names = simulation.trace_columns();
+  auto column = [&](const char* name) {
+    return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
+  rec.f = column("F1");
+  rec.fm = column("Fm1");
+  EXPECT_TRUE(simulation.run(&rec, 1).outcome.ok());
+  return rec;
+}
+
+std::vector<double> predicted_force(int delay, const std::vector<double>& Fm) {
+  auto doc = nlohmann::json::parse(std::ifstream(HIC_SOURCE_DIR "/scenarios/fig2_capacitive.json"));
+  doc["controller"]["delay_samples"] = delay;
+  const auto ports = scenario_ports(*engine::compile(scenario_loader::parse_scenario(doc, "f")));
+  EXPECT_EQ(ports.at(0).port.delay_samples, delay);
+  const SampledLoop loop = build_sampled_loop(ports.at(0).port);
+  Eigen::VectorXd xi = Eigen::VectorXd::Zero(loop.Phi.rows());
+  std::vector<double> F;
+  for (const double command : Fm) {
+    F.push_back(loop.CF.dot(xi));
+    xi = loop.Phi * xi + loop.Gamma.col(kInputFm) * command;
+  }
+  return F;
+}
+
+TEST(SampledData, ALoopDelayIsTheSimulatorsSampleForSample) {
+  std::vector<double> undelayed;
+  for (const int delay : {0, 3}) {
+    const SampleRecorder sim = simulate_fig2(delay);
+    ASSERT_EQ(sim.F.size(), 401u);
+    const std::vector<double> F = predicted_force(delay, sim.Fm);
+    double worst = 0.0;
+    for (std::size_t k = 0; k < F.size(); ++k) worst = std::max(worst, std::abs(F[k] - sim.F[k]));
+    EXPECT_LT(worst, 1e-9) << "delay " << delay;
+    if (delay == 0) {
+      undelayed = sim.F;
+    } else {
+      double apart = 0.0;
+      for (std::size_t k = 0; k < F.size(); ++k)
+        apart = std::max(apart, std::abs(undelayed[k] - sim.F[k]));
+      EXPECT_GT(apart, 0.1) << "3 samples of delay barely change the response";
+    }
+  }
+}
+
+TEST(SampledData, ALoopDelayOnAnotherPlantIsRefused) {
+  auto doc = nlohmann::json::parse(std::ifstream(HIC_SOURCE_DIR "/scenarios/peg_in_hole.json"));
+  doc["controller"]["delay_samples"] = 2;
+  try {
+    (void)scenario_loader::parse_scenario(doc, "peg_in_hole.json");
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "/controller/delay_samples: a loop delay is simulated on a port plant only"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(SampledData, UnrealisableDesignIsReportedNotThrown) {

@@ -13,6 +13,7 @@
 #include "analysis/run_pipeline.h"
 #include "analysis/sampled_data.h"
 #include "design_fixture.h"
+#include "impedance_design/design_study.h"
 #include "impedance_design/design_chart.h"
 #include "impedance_design/design_scenario.h"
 #include "impedance_design/design_verification.h"
@@ -143,6 +144,49 @@ TEST(DesignReferences, PredictedSteadyStateErrorEqualsTheRuns) {
       EXPECT_NEAR(*e.measured, *e.predicted, 1e-6) << run.label << " K=" << K;
     }
   }
+}
+
+// A delayed design is simulated with its delay (controller.delay_samples): the position design
+// with 20 samples of delay at 1 kHz against Me in [0.5, 5] kg, Be in [1, 10] N s/m (its choice
+// settles within the base scenario's 3 s), its chosen design's overshoot, settling time, peak force
+// and error predicted by the delayed sampled loop and measured in the four runs agree within
+// the verification's 1 %; and without the delay the prediction's peak force is another.
+TEST(DesignReferences, ADelayedDesignIsVerifiedWithItsDelay) {
+  auto doc = nlohmann::json::parse(R"({
+    "name": "t_delay",
+    "scenario": "fig5_resistive_position.json",
+    "stage": "move",
+    "delay_samples": 20,
+    "environment": {"parameters": [{"name": "Me", "linspace": [0.5, 5, 2]},
+                                   {"name": "Be", "linspace": [1, 10, 2]}]},
+    "free": [{"name": "B", "linspace": [2, 400, 24]}, {"name": "K", "logspace": [10, 20000, 24]}],
+    "constraints": {"spectral_radius_margin": 0.0005, "max_overshoot_percent": 20},
+    "objective": {"minimize": "settling_time"},
+    "step": 0.1,
+    "verify": {"tolerance": 0.01}
+  })");
+  const DesignSpec spec = testing::parse(doc);
+  const DesignStudy study(spec, {2, true});
+  ASSERT_TRUE(study.best());
+  ASSERT_EQ(study.verification().size(), 4u);
+  for (const auto& run : study.verification()) {
+    EXPECT_TRUE(run.complete) << run.label;
+    EXPECT_TRUE(run.agrees()) << run.label;
+    EXPECT_EQ(run.comparisons.size(), 4u) << run.label;
+  }
+  EXPECT_EQ(design_scenario_document(spec, study.best()->values)["controller"]["delay_samples"], 20);
+  doc["delay_samples"] = 0;
+  const DesignSpec undelayed = testing::parse(doc);
+  const CandidateResult same = CandidateEvaluator(undelayed).evaluate(study.best()->values, true);
+  // The delay is in the prediction: without it the same design's peak force differs by more
+  // than 5 % on some environment.
+  double apart = 0.0;
+  for (std::size_t i = 0; i < same.pairs.size(); ++i) {
+    const StepPrediction& a = *study.best()->pairs[i].step;
+    const StepPrediction& b = *same.pairs[i].step;
+    apart = std::max(apart, std::abs(a.peak_force - b.peak_force) / b.peak_force);
+  }
+  EXPECT_GT(apart, 0.05);
 }
 
 }  // namespace
