@@ -1,5 +1,6 @@
 #include "impedance_design/design_verification.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -52,7 +53,13 @@ VerifiedRun run_one(const CandidateEvaluator& evaluator, const CandidateResult& 
   VerifiedRun run;
   run.environment = env;
   run.label = e.label;
-  const nlohmann::json doc = design_scenario_document(spec, best.values, &e);
+  nlohmann::json doc = design_scenario_document(spec, best.values, &e);
+  const PairResult& predicted = best.pairs[static_cast<std::size_t>(env)];
+  // Long enough for the predicted settling after a step anywhere in the base scenario's
+  // time (at most ten times that time): a run cut short would report "not settled".
+  if (predicted.step && predicted.step->settling_time)
+    doc["duration"] = spec.base.duration +
+                      std::min(*predicted.step->settling_time, 9.0 * spec.base.duration);
   auto scenario = std::make_shared<const scenario::Scenario>(
       scenario_loader::parse_scenario(doc, spec.scenario_file + " (designed, " + e.label + ")"));
   analysis::RunPipeline pipeline(scenario);

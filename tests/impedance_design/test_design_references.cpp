@@ -147,8 +147,9 @@ TEST(DesignReferences, PredictedSteadyStateErrorEqualsTheRuns) {
 }
 
 // A delayed design is simulated with its delay (controller.delay_samples): the position design
-// with 20 samples of delay at 1 kHz against Me in [0.5, 5] kg, Be in [1, 10] N s/m (its choice
-// settles within the base scenario's 3 s), its chosen design's overshoot, settling time, peak force
+// with 20 samples of delay at 1 kHz against Me in [0.5, 5] kg, Be in [1, 50] N s/m (its choice
+// settles in 3.7-3.9 s on the high-friction corners, later than the base scenario's 3 s: the
+// verification runs last as long as that), its chosen design's overshoot, settling time, peak force
 // and error predicted by the delayed sampled loop and measured in the four runs agree within
 // the verification's 1 %; and without the delay the prediction's peak force is another.
 TEST(DesignReferences, ADelayedDesignIsVerifiedWithItsDelay) {
@@ -158,7 +159,7 @@ TEST(DesignReferences, ADelayedDesignIsVerifiedWithItsDelay) {
     "stage": "move",
     "delay_samples": 20,
     "environment": {"parameters": [{"name": "Me", "linspace": [0.5, 5, 2]},
-                                   {"name": "Be", "linspace": [1, 10, 2]}]},
+                                   {"name": "Be", "linspace": [1, 50, 2]}]},
     "free": [{"name": "B", "linspace": [2, 400, 24]}, {"name": "K", "logspace": [10, 20000, 24]}],
     "constraints": {"spectral_radius_margin": 0.0005, "max_overshoot_percent": 20},
     "objective": {"minimize": "settling_time"},
