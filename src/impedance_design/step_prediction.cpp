@@ -18,20 +18,51 @@ long step_horizon(double spectral_radius) {
   return std::clamp(static_cast<long>(std::ceil(n)), kMin, kMax);
 }
 
+namespace {
+
+// The nonzero entries of a matrix, row by row in column order (compressed rows). A product
+// over them adds the same terms in the same order as the dense product, less the exact zeros:
+// x + 0 * y == x for finite y, so the step response is bit for bit the dense one's. The loop
+// is sparse where it is large: each delayed actuation (delay_samples, up to 50) adds a state
+// whose row is a single 1, and the law's and plant's rows see a few states only.
+struct SparseRows {
+  std::vector<std::size_t> start{0};  // row r is [start[r], start[r + 1])
+  std::vector<std::size_t> column;
+  std::vector<double> value;
+};
+
+template <class Matrix>
+SparseRows nonzero_rows(const Matrix& m) {
+  SparseRows s;
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    for (Eigen::Index c = 0; c < m.cols(); ++c) {
+      if (m(r, c) == 0.0) continue;
+      s.column.push_back(static_cast<std::size_t>(c));
+      s.value.push_back(m(r, c));
+    }
+    s.start.push_back(s.column.size());
+  }
+  return s;
+}
+
+double row_times(const SparseRows& s, std::size_t r, const std::vector<double>& x, double acc) {
+  for (std::size_t i = s.start[r]; i < s.start[r + 1]; ++i) acc += s.value[i] * x[s.column[i]];
+  return acc;
+}
+
+}  // namespace
+
 StepPrediction predict_step(const analysis::SampledLoop& loop, ControlMode mode,
                             long horizon_samples) {
   const bool force = mode == ControlMode::Force;
   const auto n = static_cast<std::size_t>(loop.Phi.rows());
-  // Row-major copies and plain loops: the loop is small (n < ~12) and runs ~10^3 samples for
-  // each of ~10^5 candidates; Eigen's dynamic-size products allocate and dispatch per call.
-  std::vector<double> phi(n * n), cv(n), cf(n), xi(n, 0.0), next(n);
-  for (std::size_t r = 0; r < n; ++r) {
-    for (std::size_t c = 0; c < n; ++c) phi[r * n + c] = loop.Phi(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c));
-    cv[r] = loop.Cv(static_cast<Eigen::Index>(r));
-    cf[r] = loop.CF(static_cast<Eigen::Index>(r));
-  }
+  // Compressed rows and plain loops: the loop is small and runs up to 10^6 samples for each
+  // candidate; Eigen's dynamic-size products allocate and dispatch per call.
+  const SparseRows phi = nonzero_rows(loop.Phi);
+  const SparseRows cv = nonzero_rows(loop.Cv);
+  const SparseRows cf = nonzero_rows(loop.CF);
   // Constant command columns: F_m = 1, or v_m = 1 with x_m = k T (the ramp).
-  std::vector<double> g_const(n), g_ramp(n, 0.0);
+  std::vector<double> g_const(n), g_ramp(n, 0.0), xi(n, 0.0), next(n);
   for (std::size_t r = 0; r < n; ++r) {
     const auto i = static_cast<Eigen::Index>(r);
     g_const[r] = force ? loop.Gamma(i, analysis::kInputFm) : loop.Gamma(i, analysis::kInputVm);
@@ -42,23 +73,14 @@ StepPrediction predict_step(const analysis::SampledLoop& loop, ControlMode mode,
   long last_outside = 0;
   double e = 0.0, peak = 0.0;
   for (long k = 0; k < horizon_samples; ++k) {
-    double F = 0.0, v = 0.0;
-    for (std::size_t r = 0; r < n; ++r) {
-      F += cf[r] * xi[r];
-      v += cv[r] * xi[r];
-    }
-    const double y = force ? F : v;
+    const double F = row_times(cf, 0, xi, 0.0);
+    const double y = force ? F : row_times(cv, 0, xi, 0.0);
     e = y - 1.0;
     peak = std::max(peak, e);
     p.peak_force = std::max(p.peak_force, std::abs(F));
     if (std::abs(e) > engine::kSettlingBand) last_outside = k;
     const double xm = static_cast<double>(k) * T;
-    for (std::size_t r = 0; r < n; ++r) {
-      double acc = g_const[r] + g_ramp[r] * xm;
-      const double* row = &phi[r * n];
-      for (std::size_t c = 0; c < n; ++c) acc += row[c] * xi[c];
-      next[r] = acc;
-    }
+    for (std::size_t r = 0; r < n; ++r) next[r] = row_times(phi, r, xi, g_const[r] + g_ramp[r] * xm);
     xi.swap(next);
   }
   p.final_error = e;

@@ -1,6 +1,6 @@
 hic_add_gtest(NAME test_impedance_design
   SOURCES test_passivity.cpp test_design_loader.cpp test_design_grid.cpp test_design_references.cpp
-          test_closed_loop_bandwidth.cpp
+          test_closed_loop_bandwidth.cpp test_step_prediction.cpp
   LIBS hic_impedance_design)
 # hic-sim design: the shipped design files, exit codes, outputs, bad files.
 add_test(NAME cli_design
