@@ -16,8 +16,8 @@
      marcocognetti/FrankaEmikaPandaDynModel, matlab/ConvertDynPars2VREP/DynPars2VREP.m): per
      link the mass, the centre of mass in frame i and the inertia about the centre of mass
      along frame i's axes. Link 7 is the bare flange (no hand). Not in this file: their
-     identified joint friction (a sigmoid Coulomb-viscous model; URDF's <dynamics friction> is
-     refused here, so none), link 0 (the fixed base). Every number and its source:
+     identified joint friction (a sigmoid Coulomb-viscous model, not URDF's Coulomb-only
+     <dynamics friction>, so none), link 0 (the fixed base). Every number and its source:
      docs/serial-chain.md, "Shipped models". -->
 <robot name="franka_panda_gaz2019">
   <link name="base"/>

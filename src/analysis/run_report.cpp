@@ -153,7 +153,14 @@ nlohmann::json run_report_json(const engine::RunSummary& s, const RunContext& c)
     for (const auto& st : e.stops) {
       stops.push_back({{"joint", st.joint}, {"side", st.side}, {"state", st.state}});
     }
-    j["mode_events"].push_back({{"time", e.time}, {"mode", e.mode}, {"joint_stops", stops}});
+    nlohmann::json event = {{"time", e.time}, {"mode", e.mode}, {"joint_stops", stops}};
+    if (!e.friction.empty()) {  // only chains with <dynamics friction> have the key
+      event["joint_friction"] = nlohmann::json::array();
+      for (const auto& f : e.friction) {
+        event["joint_friction"].push_back({{"joint", f.joint}, {"state", f.state}});
+      }
+    }
+    j["mode_events"].push_back(event);
   }
   j["axes"] = nlohmann::json::array();
   for (std::size_t i = 0; i < s.axes.size(); ++i) {
@@ -202,12 +209,15 @@ void print_run_report(std::ostream& out, const engine::RunSummary& s, const RunC
   for (const auto& e : s.stages)
     out << "stage     " << e.name << " entered at " << fixed(e.time) << " s\n";
   for (const auto& e : s.mode_events) {
-    if (!e.mode.empty() || e.stops.empty()) {
+    if (!e.mode.empty() || (e.stops.empty() && e.friction.empty())) {
       out << "contact   " << e.mode << " at " << fixed(e.time) << " s\n";
     }
     for (const auto& st : e.stops) {
       out << "stop      joint '" << st.joint << "' " << st.side << " stop " << st.state << " at "
           << fixed(e.time) << " s\n";
+    }
+    for (const auto& f : e.friction) {
+      out << "friction  joint '" << f.joint << "' " << f.state << " at " << fixed(e.time) << " s\n";
     }
   }
   for (std::size_t i = 0; i < s.axes.size(); ++i) {

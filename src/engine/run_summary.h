@@ -8,6 +8,7 @@
 #include "engine/outcome.h"
 #include "engine/solver_stats.h"
 #include "engine/stage_metrics.h"
+#include "plants/joint_friction.h"
 #include "plants/joint_stops.h"
 
 namespace hic::engine {
@@ -21,6 +22,7 @@ struct ModeEvent {
   double time = 0.0;  // s
   std::string mode;   // contact mode entered ("" for a plant without contact)
   std::vector<plants::StopEvent> stops;  // joint stop sides that changed state at this event
+  std::vector<plants::FrictionEvent> friction;  // joints whose friction state changed
 };
 
 struct AxisFinal {

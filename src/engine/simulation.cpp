@@ -56,6 +56,7 @@ struct Loop {
   std::vector<double> a = std::vector<double>(n, 0.0);
   std::vector<double> row{};
   std::size_t plant_extras = plant.extra_columns().size();
+  bool remode = false;  // the plant's mode changed at this sample (on_actuation)
   std::vector<double> breakpoints{};
   std::size_t next_break = 0;
 
@@ -108,7 +109,8 @@ struct Loop {
       const Integrator::Reached r = solver.advance(stop);
       if (r.at_root) {
         if (plant.on_roots(r.t, solver.state(), solver.root_directions())) {
-          summary.mode_events.push_back({r.t, plant.mode_name(), plant.stop_events()});
+          summary.mode_events.push_back(
+              {r.t, plant.mode_name(), plant.stop_events(), plant.friction_events()});
         }
         solver.restart(r.t, solver.state());
         continue;
@@ -136,6 +138,10 @@ struct Loop {
       }
     }
     control(t, y);
+    if (plant.on_actuation(t, y)) {
+      summary.mode_events.push_back({t, plant.mode_name(), {}, plant.friction_events()});
+      remode = true;
+    }
     const bool stop = event == StageMachine::Event::Ended ||
                       event == StageMachine::Event::TimedOut || k == last;
     if (k % every == 0 || stop) write_row(t, y);
@@ -223,7 +229,12 @@ RunSummary Simulation::run(TraceSink* sink, int every) {
         break;
       }
       if (!loop.sample(k, t, last)) break;
-      if (k > 0) solver->sample(t);
+      if (loop.remode) {
+        loop.remode = false;
+        solver->restart(t, solver->state());
+      } else if (k > 0) {
+        solver->sample(t);
+      }
       loop.integrate(static_cast<double>(k + 1) * T);
     }
   } catch (const SolverError& e) {

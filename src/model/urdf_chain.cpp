@@ -113,14 +113,14 @@ ChainJoint joint_data(const urdf::Joint& joint, ChainJoint::Type type, const cha
     problems.add(tag, "<mimic>: coupled joints are not supported (each joint is actuated)");
   }
   if (joint.dynamics) {
-    if (joint.dynamics->friction != 0.0) {
-      problems.add(tag, "<dynamics friction>: Coulomb joint friction is not modelled; set it to 0 "
-                        "(viscous <dynamics damping> is)");
+    if (!(std::isfinite(joint.dynamics->friction) && joint.dynamics->friction >= 0.0)) {
+      problems.add(tag, "<dynamics friction>: must be finite and >= 0 (N m or N, Coulomb)");
     }
     if (!(std::isfinite(joint.dynamics->damping) && joint.dynamics->damping >= 0.0)) {
       problems.add(tag, "<dynamics damping>: must be finite and >= 0");
     }
     out.damping = joint.dynamics->damping;
+    out.friction = joint.dynamics->friction;
   }
   if (joint.limits) {
     out.effort = joint.limits->effort;

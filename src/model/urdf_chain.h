@@ -6,10 +6,10 @@
 // child link's frame and its inertia in the child link's frame about the link origin.
 //
 // Supported subset (docs/serial-chain.md): <joint type="revolute|continuous|prismatic|fixed">
-// with <origin>, <axis>, <limit lower upper effort velocity>, <dynamics damping>; <link> with
-// <inertial> (<origin>, <mass>, <inertia>). Refused, with the element named: floating and
-// planar joints, <mimic>, <dynamics friction> > 0 (Coulomb friction is not modelled), a tip
-// that is not below the base. Visual and collision geometry are ignored (not refused): the
+// with <origin>, <axis>, <limit lower upper effort velocity>, <dynamics damping friction>;
+// <link> with <inertial> (<origin>, <mass>, <inertia>). Refused, with the element named:
+// floating and planar joints, <mimic>, negative damping or friction, a tip that is not below
+// the base. Visual and collision geometry are ignored (not refused): the
 // contact geometry is the scenario's. Links below the tip are lumped into it (see below).
 #include <string>
 #include <vector>
@@ -31,6 +31,7 @@ struct ChainJoint {
   double effort = 0.0;           // N m or N; 0: no effort limit given
   double velocity = 0.0;         // rad/s or m/s; 0: none given
   double damping = 0.0;          // N m s/rad or N s/m, viscous, tau = -damping qd
+  double friction = 0.0;         // N m or N, Coulomb, |tau| <= friction (plants/joint_friction.h)
 };
 
 struct UrdfChain {

@@ -5,6 +5,7 @@ target_sources(hic_plants PRIVATE
   arm_plant.cpp
   chain_description.cpp
   chain_joint_stops.cpp
+  joint_friction.cpp
   joint_stops.cpp
   plant_factory.cpp
   plant_registry.cpp

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "plants/joint_actuated.h"
+#include "plants/joint_friction.h"
 #include "plants/joint_stops.h"
 #include "plants/linear_dynamics.h"
 #include "plants/plant.h"
@@ -29,6 +30,9 @@ class ControlledPlant : public Plant {
   // Inner loop (eq. 3): from the outer loop's a (m/s^2 per axis) and the measurements, the
   // actuation to hold until the next sample.
   virtual void actuate(double t, const double* y, const double* a, const Sensors& measured) = 0;
+  // After actuate: the held actuation jumped at t, and a mode that depends on it (a joint held
+  // by its friction) may change. True when it did (the integrator restarts at t).
+  virtual bool on_actuation(double /*t*/, const double* /*y*/) { return false; }
   // Plant-specific trace columns after the per-axis ones (names with units in docs/).
   virtual std::vector<std::string> extra_columns() const { return {}; }
   virtual void extra_values(double /*t*/, const double* /*y*/, double* /*out*/) const {}
@@ -45,6 +49,8 @@ class ControlledPlant : public Plant {
   virtual std::string mode_name() const { return {}; }
   // The joint stops that changed state at the last on_roots (none for plants without stops).
   virtual std::vector<StopEvent> stop_events() const { return {}; }
+  // The joints whose friction state changed at the last on_roots or on_actuation.
+  virtual std::vector<FrictionEvent> friction_events() const { return {}; }
   // Plant quantities for the summary at the end of the run (e.g. final peg depth, m).
   virtual std::vector<std::pair<std::string, double>> final_values(const double* /*y*/) const {
     return {};

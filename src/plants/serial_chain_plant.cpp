@@ -17,6 +17,8 @@ namespace hic::plants {
 struct SerialChainPlant::Work {
   mutable Eigen::VectorXd q, qd, qdd, tau, x, v, u;
   mutable Eigen::MatrixXd J;
+  mutable Eigen::MatrixXd D;    // joint friction only
+  mutable Eigen::VectorXd r0;
 };
 
 namespace {
@@ -170,6 +172,14 @@ SerialChainPlant::SerialChainPlant(const scenario::Scenario& s, const plants::Pl
     stops_.emplace(std::move(stops));
     stops_->initialise(y.data(), y.data() + n_);
   }
+  std::vector<double> coulomb;
+  for (const auto& j : joints_) coulomb.push_back(j.friction);
+  if (std::any_of(coulomb.begin(), coulomb.end(), [](double f) { return f > 0.0; })) {
+    friction_.emplace(coulomb);
+    work_->r0.resize(n_);
+    friction_load(y.data());
+    friction_->initialise(y.data() + n_, work_->D, work_->r0);
+  }
 }
 
 SerialChainPlant::~SerialChainPlant() = default;
@@ -275,20 +285,48 @@ SerialChainPlant::TaskVector SerialChainPlant::contact_force(const double* y) co
   return contact;
 }
 
+Eigen::Vector3d SerialChainPlant::applied_load(const double* y, const TaskVector& F) const {
+  Work& w = *work_;
+  w.tau = u_;
+  if (stops_) stops_->add_torque(y, y + n_, w.tau.data());  // + tau_stops
+  Eigen::Vector3d reaction = Eigen::Vector3d::Zero();
+  for (int i = 0; i < m_; ++i) reaction(task_.axes[static_cast<std::size_t>(i)]) = -F(i);
+  return reaction;
+}
+
+// r0 = D qdd0 = tau - C qd - g - B qd - J^T F, from the articulated-body qdd0 without friction.
+void SerialChainPlant::friction_load(const double* y) const {
+  Work& w = *work_;
+  const Eigen::Vector3d reaction = applied_load(y, spring_force(y));  // kinematics at y
+  const model::ArticulatedChain& dyn = chain_->recursive();
+  dyn.forward_dynamics(w.tau.data(), reaction, w.qdd.data());
+  dyn.mass_matrix(w.D);
+  w.r0.noalias() = w.D * w.qdd;
+}
+
 bool SerialChainPlant::derivative(double, const double* y, double* ydot) const {
   Work& w = *work_;
   const TaskVector F = spring_force(y);  // the chain's kinematics at y
-  w.tau = u_;
-  if (stops_) stops_->add_torque(y, y + n_, w.tau.data());  // + tau_stops
-  // D qdd + C qd + g + B qd = tau - J^T F: the wrist force's reaction -F on the arm at the
-  // tool point, in one articulated-body pass (no D, no J: model/articulated_chain.h)
-  Eigen::Vector3d reaction = Eigen::Vector3d::Zero();
-  for (int i = 0; i < m_; ++i) reaction(task_.axes[static_cast<std::size_t>(i)]) = -F(i);
-  chain_->recursive().forward_dynamics(w.tau.data(), reaction, w.qdd.data());
+  if (friction_ && friction_->any_stuck()) {
+    // the stuck joints held at qdd = 0 by their friction (plants/joint_friction.h)
+    friction_load(y);
+    friction_->accelerations(w.D, w.r0, w.qdd.data());
+  } else {
+    // D qdd + C qd + g + B qd = tau + tau_f - J^T F: the wrist force's reaction -F on the arm
+    // at the tool point, in one articulated-body pass (no D, no J: model/articulated_chain.h)
+    const Eigen::Vector3d reaction = applied_load(y, F);
+    if (friction_) friction_->add_slip_torque(w.tau.data());
+    chain_->recursive().forward_dynamics(w.tau.data(), reaction, w.qdd.data());
+  }
   if (!w.qdd.allFinite()) return false;
   const TaskVector contact = contact_force(y);
   const Eigen::Map<const Eigen::VectorXd> pd(y + 2 * n_ + m_, m_);
   std::copy(y + n_, y + 2 * n_, ydot);
+  if (friction_) {
+    for (int j = 0; j < n_; ++j) {
+      if (friction_->stuck(j)) ydot[j] = 0.0;  // held exactly where it stuck
+    }
+  }
   std::copy(w.qdd.data(), w.qdd.data() + n_, ydot + n_);
   std::copy(pd.data(), pd.data() + m_, ydot + 2 * n_);
   // m_t pdd = F + F_contact + m_t S gravity
@@ -299,11 +337,12 @@ bool SerialChainPlant::derivative(double, const double* y, double* ydot) const {
 
 
 // Root functions, in this order: the surface's of its current mode, the table's one, the
-// contact solids' (model/contact_geometry/point_contact.h), then the joint stops'. All fall
-// through 0 at the event: free, the gap to the table plane; in contact, the table's normal push.
+// contact solids' (model/contact_geometry/point_contact.h), the joint stops', then the joint
+// friction's. All fall through 0 at the event: free, the gap to the table plane; in contact,
+// the table's normal push.
 int SerialChainPlant::root_count() const {
   return surface_roots() + (table_ ? 1 : 0) + solid_roots() +
-         (stops_ ? stops_->root_count() : 0);
+         (stops_ ? stops_->root_count() : 0) + (friction_ ? friction_->root_count() : 0);
 }
 
 void SerialChainPlant::roots(double, const double* y, double* g) const {
@@ -321,6 +360,10 @@ void SerialChainPlant::roots(double, const double* y, double* g) const {
     model::root_functions(solids_, point_mode_, pv, pdv, g + surface_roots() + (table_ ? 1 : 0));
   }
   if (stops_) stops_->roots(y, y + n_, g + stop_roots_at());
+  if (friction_) {
+    if (friction_->any_stuck()) friction_load(y);
+    friction_->roots(y + n_, work_->D, work_->r0, g + friction_roots_at());
+  }
 }
 
 bool SerialChainPlant::on_roots(double, double* y, const int* directions) {
@@ -337,13 +380,26 @@ bool SerialChainPlant::on_roots(double, double* y, const int* directions) {
     changed = changed || !(next == point_mode_);
     point_mode_ = next;
   }
-  if (!surface_) return changed;
-  const double* p = y + 2 * n_;
-  const model::ContactMode next = model::next_mode(*surface_, mode_, {p[0], p[1]}, {p[2], p[3]},
-                                                   directions, tip_load(y));
-  changed = changed || !(next == mode_);
-  mode_ = next;
-  return changed;
+  if (surface_) {
+    const double* p = y + 2 * n_;
+    const model::ContactMode next = model::next_mode(*surface_, mode_, {p[0], p[1]},
+                                                     {p[2], p[3]}, directions, tip_load(y));
+    changed = changed || !(next == mode_);
+    mode_ = next;
+  }
+  if (!friction_) return changed;
+  // after the stops' change: the joints' load is the new mode's
+  friction_load(y);
+  const bool friction = friction_->on_roots(y + n_, directions + friction_roots_at(), work_->D,
+                                            work_->r0);
+  return friction || changed;
+}
+
+// The held torque jumped: a stuck joint may no longer hold, or a joint at rest hold again.
+bool SerialChainPlant::on_actuation(double, const double* y) {
+  if (!friction_) return false;
+  friction_load(y);
+  return friction_->resolve(y + n_, work_->D, work_->r0);
 }
 
 void SerialChainPlant::measure(double, const double* y, Sensors& out) const {
@@ -452,6 +508,13 @@ std::vector<StopEvent> SerialChainPlant::stop_events() const {
   std::vector<std::string> names;
   for (const auto& j : joints_) names.push_back(j.name);
   return stops_->last_events(names);
+}
+
+std::vector<FrictionEvent> SerialChainPlant::friction_events() const {
+  if (!friction_) return {};
+  std::vector<std::string> names;
+  for (const auto& j : joints_) names.push_back(j.name);
+  return friction_->last_events(names);
 }
 
 std::vector<std::pair<std::string, double>> SerialChainPlant::final_values(const double* y) const {

@@ -4,7 +4,8 @@
 // optionally against the planar surface with a hole (m = 2), a half-space table or a set of
 // solids (m = 3, model/contact_geometry/).
 // State: q (n), qd (n), then the tool p (m) and pd (m).
-//   D(q) qdd + C(q, qd) qd + g(q) + B qd = u - J^T F     chain (KDL), F = wrist force on the tool
+//   D(q) qdd + C(q, qd) qd + g(q) + B qd = u - J^T F + tau_stops + tau_f   chain (KDL), F = wrist
+//   force on the tool, tau_f the joints' Coulomb friction (plants/joint_friction.h)
 //   m_t pdd = F + F_contact(p, pd) + m_t S gravity        tool
 //   F = K_t (x - p) + B_t (v - pd)                        the wrist sensor reads the spring
 // The inner loop (eq. 3) in operational-space form with the controller's model of the chain
@@ -23,6 +24,7 @@
 #include "model/serial_chain.h"
 #include "model/surface_with_hole.h"
 #include "plants/controlled_plant.h"
+#include "plants/joint_friction.h"
 #include "plants/joint_stops.h"
 #include "plants/plant_model.h"
 #include "scenario/scenario.h"
@@ -46,6 +48,7 @@ class SerialChainPlant final : public ControlledPlant {
   int root_count() const override;
   void roots(double t, const double* y, double* g) const override;
   bool on_roots(double t, double* y, const int* directions) override;
+  bool on_actuation(double t, const double* y) override;
 
   int axes() const override { return m_; }
   void initial_state(double* y) const override;
@@ -56,6 +59,7 @@ class SerialChainPlant final : public ControlledPlant {
   void extra_symbols(const double* y, double* q) const override;
   std::string mode_name() const override;
   std::vector<StopEvent> stop_events() const override;
+  std::vector<FrictionEvent> friction_events() const override;
   std::vector<std::pair<std::string, double>> final_values(const double* y) const override;
   std::vector<std::string> warnings() const override;
 
@@ -72,6 +76,10 @@ class SerialChainPlant final : public ControlledPlant {
   // N on the tool from the surface, the table or the solids, per task axis (zero when free).
   TaskVector contact_force(const double* y) const;
   model::PointLoad point_load(const double* y) const;  // contacts (solids) only
+  // work_->tau = u + tau_stops at y; returns the wrist force's reaction on the arm (base frame)
+  Eigen::Vector3d applied_load(const double* y, const TaskVector& F) const;
+  // work_->D = D(q) and work_->r0 = D qdd0, the joint forces but friction, at y (joint_friction.h)
+  void friction_load(const double* y) const;
 
   std::string file_;  // the scenario's, for errors
   int n_ = 0, m_ = 0;
@@ -108,10 +116,12 @@ class SerialChainPlant final : public ControlledPlant {
   std::vector<double> fastest_;
   std::optional<JointStops> stops_;  // URDF limits as stops (plants/chain_joint_stops.h)
   long stop_samples_ = 0;            // samples with a joint on a stop
+  std::optional<JointFriction> friction_;  // the URDF's <dynamics friction>; none: no joint has it
   int surface_roots() const { return surface_ ? model::root_count(mode_) : 0; }
   int solid_roots() const { return solids_.empty() ? 0 : model::root_count(solids_, point_mode_); }
-  // The stops' roots come last, after the contact roots.
-  int stop_roots_at() const { return root_count() - (stops_ ? stops_->root_count() : 0); }
+  // The stops' roots after the contact roots, then the joint friction's.
+  int friction_roots_at() const { return root_count() - (friction_ ? friction_->root_count() : 0); }
+  int stop_roots_at() const { return friction_roots_at() - (stops_ ? stops_->root_count() : 0); }
 };
 
 }  // namespace hic::plants

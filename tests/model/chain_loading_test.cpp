@@ -179,11 +179,11 @@ TEST(Payload, PointMassEqualsOneMoreFixedLink) {
 
 // --- every offending joint named ---------------------------------------------------------
 
-TEST(UrdfRefusal, NamesEveryJointWithCoulombFriction) {
+TEST(UrdfRefusal, NamesEveryJointWithNegativeFriction) {
   std::string t = kArmWithHand;
   for (const char* j : {"j1", "j2"}) {
     const std::string tag = std::string("<joint name=\"") + j + "\" type=\"revolute\">";
-    t.replace(t.find(tag), tag.size(), tag + "<dynamics friction=\"0.4\"/>");
+    t.replace(t.find(tag), tag.size(), tag + "<dynamics friction=\"-0.4\"/>");
   }
   try {
     urdf_chain_from_text(t, "base", "l2", "six.urdf");
@@ -193,7 +193,7 @@ TEST(UrdfRefusal, NamesEveryJointWithCoulombFriction) {
     EXPECT_NE(m.find("<joint name=\"j1\" type=\"revolute\">, <joint name=\"j2\" type=\"revolute\">"),
               std::string::npos)
         << m;
-    EXPECT_NE(m.find("<dynamics friction>"), std::string::npos) << m;
+    EXPECT_NE(m.find("<dynamics friction>: must be finite and >= 0"), std::string::npos) << m;
   }
 }
 

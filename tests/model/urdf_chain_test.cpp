@@ -59,12 +59,13 @@ TEST(UrdfChain, RefusesFloatingAndPlanarJointsNamingTheElement) {
             std::string::npos);
 }
 
-TEST(UrdfChain, RefusesMimicAndCoulombFriction) {
+TEST(UrdfChain, RefusesMimicAndNegativeFriction) {
   EXPECT_NE(error_of(robot("revolute", "<mimic joint=\"j1\" multiplier=\"1\"/>")).find("<mimic>"),
             std::string::npos);
-  EXPECT_NE(error_of(robot("revolute", "<dynamics damping=\"0.1\" friction=\"0.5\"/>"))
-                .find("<dynamics friction>"),
-            std::string::npos);
+  const std::string m = error_of(robot("revolute", "<dynamics damping=\"0.1\" friction=\"-0.5\"/>"));
+  EXPECT_NE(m.find("<joint name=\"j2\" type=\"revolute\"><dynamics friction>: must be finite and >= 0"),
+            std::string::npos)
+      << m;
 }
 
 TEST(UrdfChain, ReadsDamping) {
@@ -72,6 +73,20 @@ TEST(UrdfChain, ReadsDamping) {
       urdf_chain_from_text(robot("revolute", "<dynamics damping=\"0.25\"/>"), "base", "l2", "r");
   EXPECT_EQ(c.joints[1].damping, 0.25);
   EXPECT_EQ(c.joints[0].damping, 0.0);
+}
+
+// Coulomb joint friction (issue 21: it was refused) reaches every joint that has it.
+TEST(UrdfChain, ReadsCoulombFrictionOfEveryJoint) {
+  for (const char* type : {"revolute", "prismatic", "continuous"}) {
+    std::string text = robot(type, "<dynamics damping=\"0.25\" friction=\"1.5\"/>");
+    const std::string j1 = "<joint name=\"j1\" type=\"revolute\">";
+    text.replace(text.find(j1), j1.size(), j1 + "<dynamics friction=\"0.75\"/>");
+    const UrdfChain c = urdf_chain_from_text(text, "base", "l2", "r");
+    EXPECT_EQ(c.joints[0].friction, 0.75) << type;
+    EXPECT_EQ(c.joints[1].friction, 1.5) << type;
+    EXPECT_EQ(c.joints[1].damping, 0.25) << type;
+  }
+  EXPECT_EQ(urdf_chain_from_text(robot("revolute"), "base", "l2", "r").joints[1].friction, 0.0);
 }
 
 TEST(UrdfChain, UnknownLinkSuggestsANearName) {
