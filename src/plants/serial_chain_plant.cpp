@@ -285,7 +285,7 @@ SerialChainPlant::TaskVector SerialChainPlant::contact_force(const double* y) co
   return contact;
 }
 
-Eigen::Vector3d SerialChainPlant::applied_load(const double* y, const TaskVector& F) const {
+inline Eigen::Vector3d SerialChainPlant::applied_load(const double* y, const TaskVector& F) const {
   Work& w = *work_;
   w.tau = u_;
   if (stops_) stops_->add_torque(y, y + n_, w.tau.data());  // + tau_stops
