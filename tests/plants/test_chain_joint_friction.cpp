@@ -41,15 +41,7 @@ std::string urdf_with_friction(double f1, double f2) {
 json friction_scenario(const char* method) {
   json doc = engine::test::arm_scenario(0.0, false, {{"x", "0.5 + 0.1*min(ts, 1)"}}, {0.5, 0.0},
                                         {0.0, 0.0}, 2.5);
-  doc["plant"] = {{"type", "serial_chain"},
-                  {"urdf", urdf_with_friction(2.0, 6.0)},
-                  {"base", "base"},
-                  {"tip", "link2"},
-                  {"task", "xy"},
-                  {"gravity", {0.0, 0.0, 0.0}},
-                  {"posture", {{"q", {0.0, 0.5}}}},
-                  {"torque_limit", {1e6, 1e6}},
-                  {"tool", doc["plant"]["tool"]}};
+  doc = engine::test::as_rp_chain(doc, urdf_with_friction(2.0, 6.0));
   doc["solver"]["method"] = method;
   return doc;
 }

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "arm_test_scenarios.h"
@@ -19,21 +20,7 @@ namespace hic::plants::test {
 using nlohmann::json;
 namespace {
 
-// arm_scenario's arm (I1 = 2 kg m^2, m2 = 5 kg, no gravity) as the serial chain of
-// models/rp_arm.urdf, with the torque limits lifted (the URDF's efforts would clip u2) and the
-// posture q0 = (0, 0.5) the inverse kinematics starts from.
-json as_chain(json doc) {
-  doc["plant"] = {{"type", "serial_chain"},
-                  {"urdf", std::string(HIC_SOURCE_DIR) + "/models/rp_arm.urdf"},
-                  {"base", "base"},
-                  {"tip", "link2"},
-                  {"task", "xy"},
-                  {"gravity", {0.0, 0.0, 0.0}},
-                  {"posture", {{"q", {0.0, 0.5}}}},
-                  {"torque_limit", {1e6, 1e6}},
-                  {"tool", doc["plant"]["tool"]}};
-  return doc;
-}
+json as_chain(json doc) { return engine::test::as_rp_chain(std::move(doc)); }
 
 // The command of tests/plants/test_joint_stops.cpp: the wrist along +x1 at 0.1 m/s for 1.5 s from
 // (0.5, 0), then back, past a prismatic stop at 0.55 m.

@@ -45,4 +45,21 @@ inline json arm_scenario(double g, bool surface, const json& x1_command, const j
                 {"command", {{"v", 0.0}}}}}}}}}};
 }
 
+// arm_scenario's arm (I1 = 2 kg m^2, m2 = 5 kg, no gravity) as the serial chain of
+// models/rp_arm.urdf (or `urdf`, the same arm edited), with the torque limits lifted (the
+// URDF's efforts would clip u2) and the posture q0 = (0, 0.5) the inverse kinematics starts from.
+inline json as_rp_chain(json doc, const std::string& urdf = std::string(HIC_SOURCE_DIR) +
+                                                           "/models/rp_arm.urdf") {
+  doc["plant"] = {{"type", "serial_chain"},
+                  {"urdf", urdf},
+                  {"base", "base"},
+                  {"tip", "link2"},
+                  {"task", "xy"},
+                  {"gravity", {0.0, 0.0, 0.0}},
+                  {"posture", {{"q", {0.0, 0.5}}}},
+                  {"torque_limit", {1e6, 1e6}},
+                  {"tool", doc["plant"]["tool"]}};
+  return doc;
+}
+
 }  // namespace hic::engine::test
