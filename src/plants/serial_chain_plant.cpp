@@ -456,8 +456,9 @@ void SerialChainPlant::hold(const Eigen::VectorXd& u) {
 }
 
 // q<j> rad|m, u<j> N m|N, p<i> m (the tool point), then qd<j> rad/s|m/s and Fc<i> N (the
-// contact force on the tool, base frame), contact (the mode's code), limits (docs/trace-format.md).
-// qd and Fc come after the arm's layout so that a chain's first columns read as the arm's.
+// contact force on the tool, base frame), contact (the mode's code), limits, and stuck (the
+// joints held by their friction) when a joint has friction (docs/trace-format.md). qd and Fc come
+// after the arm's layout so that a chain's first columns read as the arm's.
 std::vector<std::string> SerialChainPlant::extra_columns() const {
   std::vector<std::string> names;
   for (int j = 1; j <= n_; ++j) names.push_back("q" + std::to_string(j));
@@ -467,6 +468,7 @@ std::vector<std::string> SerialChainPlant::extra_columns() const {
   names.emplace_back("limits");
   for (int j = 1; j <= n_; ++j) names.push_back("qd" + std::to_string(j));
   for (int i = 1; i <= m_; ++i) names.push_back("Fc" + std::to_string(i));
+  if (friction_) names.emplace_back("stuck");
   return names;
 }
 
@@ -487,6 +489,10 @@ void SerialChainPlant::extra_values(double, const double* y, double* out) const 
   std::copy(y + n_, y + 2 * n_, rest);
   const TaskVector Fc = contact_force(y);
   std::copy(Fc.data(), Fc.data() + m_, rest + n_);
+  if (!friction_) return;
+  long stuck = 0;  // bit j-1: joint j held by its friction
+  for (int j = 0; j < n_; ++j) stuck |= friction_->stuck(j) ? 1L << j : 0L;
+  rest[n_ + m_] = static_cast<double>(stuck);
 }
 
 void SerialChainPlant::extra_symbols(const double* y, double* q) const {

@@ -91,6 +91,8 @@ TEST(ChainJointFriction, AStuckJointDoesNotMoveAndTheEventsNameIt) {
       first = false;
       ASSERT_EQ(r.trace->at(row, q), held) << q << " at " << t;
       ASSERT_EQ(r.trace->at(row, qd), 0.0) << qd << " at " << t;
+      const int bit = 1 << (std::stoi(q.substr(1)) - 1);
+      ASSERT_EQ(static_cast<int>(r.trace->at(row, "stuck")) & bit, bit) << t;
       ++rows_checked;
     }
   }
