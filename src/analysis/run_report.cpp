@@ -208,9 +208,13 @@ void print_run_report(std::ostream& out, const engine::RunSummary& s, const RunC
       << " s in stage '" << s.outcome.stage << "': " << s.outcome.message << '\n';
   for (const auto& e : s.stages)
     out << "stage     " << e.name << " entered at " << fixed(e.time) << " s\n";
+  std::string shown;  // the contact mode last printed
   for (const auto& e : s.mode_events) {
-    if (!e.mode.empty() || (e.stops.empty() && e.friction.empty())) {
+    // a joint's event (a stop, its friction) repeats the contact mode: printed only if it changed
+    const bool joints_only = !e.stops.empty() || !e.friction.empty();
+    if (!joints_only || (!e.mode.empty() && e.mode != shown)) {
       out << "contact   " << e.mode << " at " << fixed(e.time) << " s\n";
+      shown = e.mode;
     }
     for (const auto& st : e.stops) {
       out << "stop      joint '" << st.joint << "' " << st.side << " stop " << st.state << " at "

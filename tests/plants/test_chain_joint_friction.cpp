@@ -17,6 +17,7 @@
 #include "analysis/run_report.h"
 #include "arm_test_scenarios.h"
 #include "common/read_bounded.h"
+#include "engine/outcome.h"
 
 namespace hic::plants::test {
 
@@ -127,6 +128,50 @@ TEST(ChainJointFriction, AnotherSchemeLocatesTheSameEvents) {
   double worst = 0.0;
   for (std::size_t i = 0; i < qa.size(); ++i) worst = std::max(worst, std::abs(qa[i] - qe[i]));
   EXPECT_LT(worst, 1e-7);
+}
+
+// The PUMA 560 of scenarios/puma_table_line.json with 1 N m of friction in each of its six
+// joints: several joints stuck at once while the tool presses on the table. The run is sound
+// (its press may end short of the target force, held by the friction), the joints' events are
+// reported, and the text report prints a contact line only when the contact mode changes (a
+// joint's event no longer repeats the table's mode).
+TEST(ChainJointFriction, ASixJointArmWithFrictionInEveryJointPressesOnTheTable) {
+  json doc = engine::test::load_json("scenarios/puma_table_line.json");
+  std::string t = read_bounded(std::string(HIC_SOURCE_DIR) + "/models/puma560.urdf", "puma");
+  int joints = 0;
+  for (std::size_t at = t.find("<joint name="); at != std::string::npos;
+       at = t.find("<joint name=", at + 1)) {
+    const std::size_t end = t.find('>', at) + 1;
+    if (t.substr(at, end - at).find("type=\"fixed\"") != std::string::npos) continue;
+    t.insert(end, "<dynamics friction=\"1.0\"/>");
+    ++joints;
+  }
+  ASSERT_EQ(joints, 6);
+  const std::string path = ::testing::TempDir() + "puma_friction.urdf";
+  std::ofstream(path) << t;
+  doc["plant"]["urdf"] = path;
+  const engine::test::SimRun r = engine::test::run_scenario(scenario_loader::parse_scenario(
+      doc, std::string(HIC_SOURCE_DIR) + "/scenarios/puma_friction.json"));
+  using Status = engine::Outcome::Status;
+  const Status status = r.summary.outcome.status;
+  ASSERT_TRUE(status == Status::Completed || status == Status::StageTimedOut ||
+              status == Status::GuardNeverFired)
+      << r.summary.outcome.message;
+  const std::vector<Change> changes = friction_changes(r.summary);
+  EXPECT_GE(changes.size(), 3u);
+  std::ostringstream text;
+  analysis::print_run_report(text, r.summary, analysis::RunContext{});
+  std::istringstream lines(text.str());
+  std::string line, last;
+  int contacts = 0;
+  while (std::getline(lines, line)) {
+    if (line.rfind("contact   ", 0) != 0) continue;
+    const std::string mode = line.substr(10, line.find(" at ") - 10);
+    EXPECT_NE(mode, last) << text.str();  // the table's events alternate free and table
+    last = mode;
+    ++contacts;
+  }
+  EXPECT_GE(contacts, 2);
 }
 
 }  // namespace
