@@ -153,7 +153,11 @@ bool JointFriction::on_roots(double* qd, const int* directions, const Eigen::Mat
 bool JointFriction::resolve(const double* qd, const Eigen::MatrixXd& D, const Eigen::VectorXd& r0) {
   const std::vector<State> before = state_;
   settle(qd, D, r0, std::vector<char>(joint_.size(), 0));
-  return record(before);
+  if (started_) return record(before);
+  started_ = true;  // the start under the first actuation: every joint's state is news
+  changed_.clear();
+  for (std::size_t k = 0; k < joint_.size(); ++k) changed_.push_back(static_cast<int>(k));
+  return true;
 }
 
 std::vector<FrictionEvent> JointFriction::last_events(

@@ -53,7 +53,8 @@ class JointFriction {
   // then resolve. True when a state changed (the integrator restarts).
   bool on_roots(double* qd, const int* directions, const Eigen::MatrixXd& D,
                 const Eigen::VectorXd& r0);
-  // The load changed (another event, a new actuation): release or hold again. True on a change.
+  // The load changed (another event, a new actuation): release or hold again. True on a change,
+  // and at its first call, which reports every joint's state (the start under the first torque).
   bool resolve(const double* qd, const Eigen::MatrixXd& D, const Eigen::VectorXd& r0);
   // The joints whose state the last on_roots, resolve or initialise changed, named by q index.
   std::vector<FrictionEvent> last_events(const std::vector<std::string>& joint_names) const;
@@ -72,6 +73,7 @@ class JointFriction {
   std::vector<double> limit_;  // its f_j
   std::vector<State> state_;
   std::vector<int> changed_;   // friction joints whose state the last update changed
+  bool started_ = false;       // resolve has run once
   int n_ = 0;
   // work of solve, sized once
   mutable Eigen::VectorXd rhs_, qdd_, lambda_, xf_;

@@ -71,6 +71,12 @@ TEST(ChainJointFriction, AStuckJointDoesNotMoveAndTheEventsNameIt) {
     sticks += c.state == "stick";
   }
   ASSERT_GE(sticks, 2);  // stick-slip, not one stop
+  // the start: both joints' states at t = 0 (q1 held, q2 pushed into slip by the first torque)
+  ASSERT_GE(changes.size(), 2u);
+  EXPECT_EQ(changes[0].t, 0.0);
+  EXPECT_EQ(changes[0].joint + " " + changes[0].state, "q1 stick");
+  EXPECT_EQ(changes[1].t, 0.0);
+  EXPECT_EQ(changes[1].joint, "q2");
   // every stuck interval: q frozen to the bit, qd exactly 0, at every trace row inside it
   int rows_checked = 0;
   for (std::size_t i = 0; i < changes.size(); ++i) {
