@@ -9,7 +9,9 @@
 namespace hic::impedance_design {
 
 long step_horizon(double spectral_radius) {
-  constexpr long kMin = 200, kMax = 1'000'000;
+  // At most 2 * 10^5 samples (200 s at 1 kHz): a design slower than that is "not settled", and
+  // one near-marginal candidate of a grid costs milliseconds, not a second.
+  constexpr long kMin = 200, kMax = 200'000;
   // The slowest mode down to 0.1 % of its start: far inside the 2 % band of the settling time.
   constexpr double kDecay = 1e-3;
   if (!(spectral_radius > 0.0)) return kMin;
@@ -56,7 +58,7 @@ StepPrediction predict_step(const analysis::SampledLoop& loop, ControlMode mode,
                             long horizon_samples) {
   const bool force = mode == ControlMode::Force;
   const auto n = static_cast<std::size_t>(loop.Phi.rows());
-  // Compressed rows and plain loops: the loop is small and runs up to 10^6 samples for each
+  // Compressed rows and plain loops: the loop is small and runs up to 2 * 10^5 samples for each
   // candidate; Eigen's dynamic-size products allocate and dispatch per call.
   const SparseRows phi = nonzero_rows(loop.Phi);
   const SparseRows cv = nonzero_rows(loop.Cv);

@@ -23,7 +23,7 @@ StepPrediction predict_step(const analysis::SampledLoop& loop, ControlMode mode,
                             long horizon_samples);
 
 // A horizon that covers the slowest input-output mode decaying to 1e-3 (from its spectral
-// radius), within [200, 10^6] samples.
+// radius), within [200, 2 * 10^5] samples.
 long step_horizon(double spectral_radius);
 
 }  // namespace hic::impedance_design

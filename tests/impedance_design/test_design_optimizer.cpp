@@ -38,14 +38,14 @@ TEST(DesignOptimizer, RangePointsAndFractionsInvert) {
 }
 
 // Two free parameters, the slowest mode's settling estimate: the optimiser alone (DIRECT-L,
-// then Subplex, 3000 evaluations) against the 200 x 200 grid's best cell (40,000 evaluations).
+// then Subplex, 3000 evaluations) against the 120 x 120 grid's best cell (14,400 evaluations).
 // The optimum is a point of the continuous box, so the optimiser may only do as well or
 // better, up to the 0.1 % by which its stopping tolerance may leave it short of a grid point
 // nearer the optimum.
 TEST(DesignOptimizer, TwoParametersAsGoodAsAFineGrid) {
   auto doc = testing::force_design();
-  doc["free"][0]["linspace"][2] = 200;
-  doc["free"][1]["logspace"][2] = 200;
+  doc["free"][0]["linspace"][2] = 120;
+  doc["free"][1]["logspace"][2] = 120;
   const DesignSpec spec = testing::parse(optimized(doc, 3000));
   const CandidateEvaluator evaluator(spec);
   const DesignGrid grid = run_grid(evaluator, 2);

@@ -57,8 +57,9 @@ TEST(StepHorizon, CoversTheSlowestModeToOnePermilleWithinItsBounds) {
   EXPECT_GT(std::pow(0.999, step_horizon(0.999) - 1), 1e-3);
   EXPECT_EQ(step_horizon(0.5), 200);  // 10 samples, raised to the minimum
   EXPECT_EQ(step_horizon(0.0), 200);
-  EXPECT_EQ(step_horizon(1.0 - 1e-9), 1'000'000);
-  EXPECT_EQ(step_horizon(1.0), 1'000'000);
+  EXPECT_EQ(step_horizon(1.0 - 1e-9), 200'000);
+  EXPECT_EQ(step_horizon(1.0), 200'000);
+  EXPECT_EQ(step_horizon(0.99999), 200'000);  // 690,772 samples to 1e-3, capped
 }
 
 // F_{k+1} = a F_k + (1 - a) F_m: F_k = 1 - a^k for a unit step from rest.

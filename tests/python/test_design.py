@@ -86,10 +86,22 @@ def test_a_dict_and_its_errors(position):
         hicsim.design(POSITION, jobs=0)
 
 
-def test_ctrl_c_stops_the_grid(tmp_path):
+def long_grid():
     document = json.loads(POSITION.read_text())
-    document["scenario"] = str(SCENARIOS / "fig5_resistive_position.json")
     document["free"][0]["linspace"] = [2, 400, 2000]  # ~2 min of grid: only the signal ends it
+    return document
+
+
+def long_optimization():
+    document = json.loads(THREE.read_text())
+    document["search"] = {"method": "optimize", "evaluations": 100000, "tolerance": 1e-12}
+    return document
+
+
+@pytest.mark.parametrize("make", [long_grid, long_optimization], ids=["grid", "optimizer"])
+def test_ctrl_c_stops_the_search(make):
+    document = make()
+    document["scenario"] = str(SCENARIOS / "fig5_resistive_position.json")
     sent = []
 
     def send():
@@ -125,26 +137,3 @@ def test_three_free_parameters(tmp_path):
     params = result.scenario.to_dict()["parameters"]
     assert [params[n] for n in result.free] == [result.best[n] for n in result.free]
     assert hicsim.run(result.scenario).ok
-
-
-def test_ctrl_c_stops_the_optimizer():
-    document = json.loads(THREE.read_text())
-    document["scenario"] = str(SCENARIOS / "fig5_resistive_position.json")
-    document["search"] = {"method": "optimize", "evaluations": 100000, "tolerance": 1e-12}
-    sent = []
-
-    def send():
-        sent.append(time.perf_counter())
-        os.kill(os.getpid(), signal.SIGINT)
-
-    timer = threading.Timer(0.3, send)
-    timer.start()
-    try:
-        with pytest.raises(KeyboardInterrupt) as caught:
-            hicsim.design(document, jobs=2)
-        latency = time.perf_counter() - sent[0]
-    finally:
-        timer.cancel()
-        timer.join()
-    assert caught.value.partial_result is None
-    assert latency < 0.5, f"KeyboardInterrupt {latency:.3f} s after the signal"
