@@ -26,7 +26,8 @@ std::unique_ptr<Controller> make_controller(const Model& model, plants::Controll
                                             engine::StageMachine& machine,
                                             expr::SymbolTable& symbols) {
   const scenario::Scenario& s = model.spec();
-  if (!s.controller.joint_space()) return std::make_unique<HicController>(plant, machine, s.controller.delay_samples);
+  if (!s.controller.joint_space())
+    return std::make_unique<HicController>(plant, machine, s.controller.delay_samples);
   return std::make_unique<JointSpaceController>(make_joint_law_on(model, plant, symbols),
                                                 *plant.joint_actuated(), plant.axes());
 }

@@ -85,7 +85,9 @@ PairResult CandidateEvaluator::evaluate_pair(const analysis::SampledPort& port,
     return r;
   }
   if (!law || !plants_[environment]) {
-    fail(10.0, [&] { return law ? plant_errors_[environment] : std::string("Zm cannot be realised"); });
+    fail(10.0, [&] {
+      return law ? plant_errors_[environment] : std::string("Zm cannot be realised");
+    });
     return r;
   }
   // The loop from the candidate's realised law and the environment's sampled plant, and the

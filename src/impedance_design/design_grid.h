@@ -1,7 +1,8 @@
 #pragma once
 // The grid search over the chart's two free parameters (docs/design.md, "Search"), the others
-// held at given values: every point of the product grid evaluated against every environment by `threads` workers, each result stored at
-// its own index, so the grid and the chosen design are the same whatever the thread count.
+// held at given values: every point of the product grid evaluated against every environment
+// by `threads` workers, each result stored at its own index, so the grid and the chosen design
+// are the same whatever the thread count.
 // A stop request (common/interrupt.h: SIGINT, or Python's Ctrl-C polled on the calling thread)
 // ends it between candidates, `interrupted` and without a best design.
 #include <cstddef>

@@ -24,8 +24,9 @@ double range_point(const ParameterRange& r, double u) {
 }
 
 double range_fraction(const ParameterRange& r, double value) {
-  const double u = r.spacing == Spacing::Logarithmic ? std::log(value / r.low) / std::log(r.high / r.low)
-                                                     : (value - r.low) / (r.high - r.low);
+  const double u = r.spacing == Spacing::Logarithmic
+                       ? std::log(value / r.low) / std::log(r.high / r.low)
+                       : (value - r.low) / (r.high - r.low);
   return std::clamp(u, 0.0, 1.0);
 }
 
@@ -98,8 +99,8 @@ double objective(unsigned /*n*/, const double* u, double* /*grad*/, void* data) 
 void run_phase(Search& search, nlopt_algorithm algorithm, int evaluations, std::vector<double>& u) {
   if (evaluations <= 0) return;
   const unsigned n = static_cast<unsigned>(u.size());
-  const std::unique_ptr<std::remove_pointer_t<nlopt_opt>, decltype(&nlopt_destroy)> opt(nlopt_create(algorithm, n),
-                                                               &nlopt_destroy);
+  using Optimizer = std::unique_ptr<std::remove_pointer_t<nlopt_opt>, decltype(&nlopt_destroy)>;
+  const Optimizer opt(nlopt_create(algorithm, n), &nlopt_destroy);
   if (!opt) throw std::runtime_error("NLopt cannot create its optimiser");
   search.active = opt.get();
   const std::vector<double> lower(n, 0.0), upper(n, 1.0);

@@ -1,8 +1,8 @@
 #pragma once
 // The base scenario's document with a design filled in (docs/design.md, "Outputs"): the free
-// parameters' values, the design's controller rate and loop delay and, for a verification run, one environment
-// of the range (its parameters, or its impedance as the port's Ze) without the port
-// environment's sources v_e, F_e.
+// parameters' values, the design's controller rate and loop delay and, for a verification run,
+// one environment of the range (its parameters, or its impedance as the port's Ze) without the
+// port environment's sources v_e, F_e.
 #include <string>
 #include <vector>
 

@@ -57,9 +57,9 @@ void DesignStudy::warn_on_edges() {
   for (std::size_t k = 0; k < spec.free.size(); ++k) {
     const double u = range_fraction(spec.free[k], best_->values[k]);
     if (u <= 1e-6 || u >= 1.0 - 1e-6)
-      warnings_.push_back("the chosen design lies on the " + std::string(u < 0.5 ? "lower" : "upper") +
-                          " bound of '" + spec.free[k].name +
-                          "': a better one may lie outside it (widen the range)");
+      warnings_.push_back("the chosen design lies on the " +
+                          std::string(u < 0.5 ? "lower" : "upper") + " bound of '" +
+                          spec.free[k].name + "': a better one may lie outside it (widen the range)");
   }
 }
 
