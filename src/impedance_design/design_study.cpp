@@ -36,18 +36,18 @@ void DesignStudy::choose_best() {
   const CandidateResult* pick = nullptr;
   if (optimizer_ && optimizer_->best) {
     pick = &*optimizer_->best;
-    found_by_ = "optimizer";
+    by_grid_ = false;
   }
   if (grid_.best && (!pick || evaluator_.better(grid_.cells[*grid_.best], *pick))) {
     pick = &grid_.cells[*grid_.best];
-    found_by_ = "grid";
+    by_grid_ = true;
   }
   if (pick) best_ = evaluator_.evaluate(pick->values, true);
 }
 
 void DesignStudy::warn_on_edges() {
   const DesignSpec& spec = *spec_;
-  if (std::string(found_by_) == "grid") {
+  if (by_grid_) {
     const std::size_t i = *grid_.best % grid_.x.size(), j = *grid_.best / grid_.x.size();
     if (i == 0 || j == 0 || i + 1 == grid_.x.size() || j + 1 == grid_.y.size())
       warnings_.push_back("the chosen design lies on the edge of the free parameters' grid: a "
@@ -176,7 +176,7 @@ nlohmann::json DesignStudy::report_json() const {
     search["feasible"] = optimizer_->feasible;
     search["seconds"] = optimizer_->seconds;
   }
-  search["found_by"] = best_ ? nlohmann::json(found_by_) : nlohmann::json(nullptr);
+  search["found_by"] = best_ ? nlohmann::json(found_by()) : nlohmann::json(nullptr);
   j["search"] = search;
   if (!best_) {
     j["best"] = nullptr;
@@ -252,7 +252,7 @@ std::string DesignStudy::report_text() const {
   }
   const CandidateResult& b = *best_;
   out << "chosen";
-  if (optimizer_) out << " (by the " << found_by_ << ")";
+  if (optimizer_) out << " (by the " << found_by() << ")";
   out << ": ";
   for (std::size_t k = 0; k < s.free.size(); ++k)
     out << (k ? ", " : "") << s.free[k].name << " = " << format_shortest(b.values[k]);

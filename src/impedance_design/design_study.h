@@ -49,7 +49,8 @@ class DesignStudy {
   DesignGrid grid_;
   bool interrupted_ = false;
   std::optional<CandidateResult> best_;
-  const char* found_by_ = "";  // "grid" or "optimizer"
+  bool by_grid_ = true;  // the chosen design is the grid's best cell, not the optimiser's
+  const char* found_by() const { return by_grid_ ? "grid" : "optimizer"; }
   std::vector<VerifiedRun> verification_;
   std::vector<std::string> warnings_;
 

@@ -54,19 +54,18 @@ VerifiedRun run_one(const CandidateEvaluator& evaluator, const CandidateResult& 
   run.environment = env;
   run.label = e.label;
   nlohmann::json doc = design_scenario_document(spec, best.values, &e);
-  const PairResult& predicted = best.pairs[static_cast<std::size_t>(env)];
+  const PairResult& pair = best.pairs[static_cast<std::size_t>(env)];
   // Long enough for the predicted settling after a step anywhere in the base scenario's
   // time (at most ten times that time): a run cut short would report "not settled".
-  if (predicted.step && predicted.step->settling_time)
+  if (pair.step && pair.step->settling_time)
     doc["duration"] = spec.base.duration +
-                      std::min(*predicted.step->settling_time, 9.0 * spec.base.duration);
+                      std::min(*pair.step->settling_time, 9.0 * spec.base.duration);
   auto scenario = std::make_shared<const scenario::Scenario>(
       scenario_loader::parse_scenario(doc, spec.scenario_file + " (designed, " + e.label + ")"));
   analysis::RunPipeline pipeline(scenario);
   const engine::RunSummary summary = pipeline.run(nullptr);
   run.outcome = engine::to_string(summary.outcome.status);
   run.complete = summary.outcome.complete();
-  const PairResult& pair = best.pairs[static_cast<std::size_t>(env)];
   const engine::StageMetrics* visit = nullptr;
   for (const auto& m : summary.stage_metrics)
     if (m.stage == spec.stage) visit = &m;  // the last visit
