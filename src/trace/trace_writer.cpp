@@ -24,7 +24,9 @@ namespace hic::trace {
 
 namespace {
 
-constexpr std::size_t kBufferSize = std::size_t{1} << 20;  // bytes
+// Bytes. Allocated uninitialised: every byte is written before it is read, and zeroing it cost
+// 1 M instructions and a page fault per page a short trace never uses.
+constexpr std::size_t kBufferSize = std::size_t{1} << 20;
 // Room for one number: write_shortest() stores whole words past the text's end.
 constexpr std::size_t kMaxNumber = kShortestDoubleRoom;
 static_assert(kMaxNumber >= TraceWriter::kLongestNumber);
@@ -98,7 +100,7 @@ TraceWriter::TraceWriter(std::string path, std::vector<std::string> columns,
       target_(path_),
       final_path_(path_),
       columns_(std::move(columns)),
-      buffer_(std::make_unique<char[]>(kBufferSize)) {
+      buffer_(std::make_unique_for_overwrite<char[]>(kBufferSize)) {
   check_columns(columns_);
   last_stage_.reserve(256);
   last_numbers_.resize(columns_.size());
