@@ -2,6 +2,7 @@ target_link_libraries(hic_model PUBLIC Eigen3::Eigen urdfdom::urdfdom_model ${or
 target_include_directories(hic_model SYSTEM PUBLIC ${orocos_kdl_INCLUDE_DIRS})
 target_sources(hic_model PRIVATE
   articulated_chain.cpp
+  contact_geometry/peg_contact.cpp
   contact_geometry/point_contact.cpp
   contact_geometry/solid.cpp
   operational_space.cpp
