@@ -139,6 +139,34 @@ TEST(PegContact, TheMouthTouchesTheSideAtWhitneysTwoPointDepth) {
   }
 }
 
+// Whitney's two-point sliding line (docs/peg-in-hole-3d.md, "Statics of two-point contact"):
+// the applied ratios X = Fx/Fz, Y = M/(r Fz) of a peg sliding in at two points satisfy
+// Y = lambda - mu (1 + lambda) X, lambda = l/(mu d), in the small-angle statics. Our frame is
+// that section's turned by 180 degrees about y (tip contact on the -x wall, z out of the hole),
+// so its Fx, Fz are our contact force's x and z and its M (positive turning the top away from the
+// tip's wall) is minus the contact moment's y. The exact geometry departs from the line at first
+// order in theta (measured: 1.27, 1.38, 1.45 theta relative at 0.4, 0.2, 0.1 degrees); the bound
+// is 2 theta.
+TEST(PegContact, TwoPointSlidingLiesOnWhitneysLineToFirstOrderInTheTilt) {
+  const double hole = 0.01005, mu = 0.3;
+  const PegShape shape{kPeg, 0.2, 32};
+  for (const double degrees : {0.4, 0.2, 0.1}) {
+    const double theta = degrees * std::numbers::pi / 180.0;
+    // The tip 0.2 um into the wall: with 50 um of clearance the rim's neighbouring points
+    // 11.25 degrees away stay out of it.
+    TwoPoint t = two_point(theta, 2e-7, 3e-6, hole);
+    t.peg.v = -1.0 * t.peg.R.col(2);  // 1 m/s: the regularisation's share is 5e-7
+    auto solids = hole_box(mu, hole);
+    solids[0].solid.hole_depth = 0.09;  // the tip is 60 mm deep at 0.1 degrees
+    const PegContacts c = peg_contacts(solids, shape, t.peg);
+    ASSERT_EQ(c.count, 2) << degrees;
+    const Wrench w = peg_contact_wrench(solids, c, t.peg);
+    const double fz = w.force.z(), x = w.force.x() / fz, y = -w.moment.y() / (kPeg * fz);
+    const double lambda = t.lever_b / (mu * 2.0 * kPeg);
+    EXPECT_NEAR(y, lambda - mu * (1.0 + lambda) * x, 2.0 * theta * std::abs(y)) << degrees;
+  }
+}
+
 TEST(PegContact, FrictionOfAPegSlidingInOpposesTheInsertion) {
   const double theta = 2.0 * std::numbers::pi / 180.0, mu = 0.3, speed = 0.01;
   TwoPoint t = two_point(theta, 1e-6, 2e-6);
