@@ -8,6 +8,7 @@ target_sources(hic_model PRIVATE
   operational_space.cpp
   orientation_error.cpp
   revolute_prismatic_arm.cpp
+  rigid_tool.cpp
   serial_chain.cpp
   surface_with_hole.cpp
   urdf_chain.cpp

@@ -6,6 +6,7 @@ hic_add_gtest(NAME test_model_serial_chain SOURCES serial_chain_test.cpp urdf_ch
               LIBS hic_model)
 hic_add_gtest(NAME test_model_point_contact SOURCES point_contact_test.cpp LIBS hic_model)
 hic_add_gtest(NAME test_model_peg_contact SOURCES peg_contact_test.cpp LIBS hic_model)
+hic_add_gtest(NAME test_model_rigid_tool SOURCES rigid_tool_test.cpp LIBS hic_model)
 hic_add_gtest(NAME test_model_urdf_validation SOURCES urdf_validation_test.cpp LIBS hic_model)
 hic_add_gtest(NAME test_model_pose SOURCES orientation_error_test.cpp pose_jacobian_test.cpp
               LIBS hic_model)

@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 
 #include "model/contact_geometry/point_contact.h"
+#include "model/wrench.h"
 
 namespace hic::model {
 
@@ -71,12 +72,7 @@ PegContacts peg_contacts(const std::vector<ContactSolid>& solids, const PegShape
 Eigen::Vector3d peg_contact_force(const ContactMaterial& material, const PegContact& contact,
                                   const PegState& peg);
 
-struct Wrench {
-  Eigen::Vector3d force{0.0, 0.0, 0.0};   // N
-  Eigen::Vector3d moment{0.0, 0.0, 0.0};  // N m, about the tip face's centre p
-};
-
-// The sum of the contacts' forces on the peg and of their moments about p.
+// The sum of the contacts' forces on the peg and of their moments about p, the tip face's centre.
 Wrench peg_contact_wrench(const std::vector<ContactSolid>& solids, const PegContacts& contacts,
                           const PegState& peg);
 
