@@ -108,7 +108,6 @@ set_property(GLOBAL APPEND PROPERTY HIC_SIM_PACKAGE_DEPENDENCIES
   "find_dependency(muparser)"
   "find_dependency(urdfdom)"
   "find_dependency(orocos_kdl)"
-  "find_dependency(NLopt 2.7)"
   "find_dependency(Threads)")
 get_property(_hic_dependencies GLOBAL PROPERTY HIC_SIM_PACKAGE_DEPENDENCIES)
 list(JOIN _hic_dependencies "\n" HIC_SIM_FIND_DEPENDENCIES)
@@ -126,7 +125,8 @@ install(FILES ${PROJECT_BINARY_DIR}/cmake/hicsimConfig.cmake
 # --- cpack -G DEB --------------------------------------------------------------------------
 # One package, hic-sim: the CLI, the Python module, the data and the C++ library. Runtime
 # Depends come from dpkg-shlibdeps (the libmuparser, urdfdom, KDL, libstdc++ runtime
-# libraries the binary and the module load; SUNDIALS is linked statically); the -dev packages a C++ consumer needs to
+# libraries the binary and the module load; SUNDIALS is linked statically) and libnlopt0 (loaded
+# by dlopen, below); the -dev packages a C++ consumer needs to
 # compile against the headers are Suggests.
 set(CPACK_PACKAGE_NAME hic-sim)
 set(CPACK_PACKAGE_VENDOR "hic-sim")
@@ -156,11 +156,14 @@ install(FILES ${PROJECT_BINARY_DIR}/packaging/changelog.gz DESTINATION ${CMAKE_I
         COMPONENT runtime)
 install(FILES ${PROJECT_SOURCE_DIR}/packaging/lintian-overrides
         DESTINATION ${CMAKE_INSTALL_DATADIR}/lintian/overrides RENAME hic-sim COMPONENT runtime)
+# NLopt is loaded by dlopen (src/impedance_design/nlopt_library.h), so dpkg-shlibdeps does not
+# see it: named here, at the version find_package asks for.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libnlopt0 (>= 2.7)")
 if(HIC_SIM_PYTHON)
   # The module is built for this interpreter's ABI (cpython-3XY).
   math(EXPR _hic_next_minor "${Python3_VERSION_MINOR} + 1")
   set(CPACK_DEBIAN_PACKAGE_DEPENDS
-      "python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}), python3 (<< ${Python3_VERSION_MAJOR}.${_hic_next_minor}), python3-numpy")
+      "python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}), python3 (<< ${Python3_VERSION_MAJOR}.${_hic_next_minor}), python3-numpy, ${CPACK_DEBIAN_PACKAGE_DEPENDS}")
   set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3-pandas")
 endif()
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS

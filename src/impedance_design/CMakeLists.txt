@@ -11,6 +11,7 @@ target_sources(hic_impedance_design PRIVATE
   candidate_evaluation.cpp
   design_grid.cpp
   design_optimizer.cpp
+  nlopt_library.cpp
   contour.cpp
   design_chart.cpp
   design_scenario.cpp
@@ -18,4 +19,8 @@ target_sources(hic_impedance_design PRIVATE
   design_study.cpp
 )
 find_package(Threads REQUIRED)
-target_link_libraries(hic_impedance_design PUBLIC Threads::Threads PRIVATE NLopt::nlopt)
+# NLopt's header only: the library is loaded by dlopen when `design` first optimises
+# (nlopt_library.h), so that no other command pays for loading it.
+target_link_libraries(hic_impedance_design PUBLIC Threads::Threads ${CMAKE_DL_LIBS})
+target_include_directories(hic_impedance_design SYSTEM PRIVATE
+                           $<TARGET_PROPERTY:NLopt::nlopt,INTERFACE_INCLUDE_DIRECTORIES>)

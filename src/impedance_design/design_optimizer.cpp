@@ -1,7 +1,5 @@
 #include "impedance_design/design_optimizer.h"
 
-#include <nlopt.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -12,6 +10,7 @@
 #include <type_traits>
 
 #include "common/interrupt.h"
+#include "impedance_design/nlopt_library.h"
 
 namespace hic::impedance_design {
 
@@ -84,14 +83,14 @@ double objective(unsigned /*n*/, const double* u, double* /*grad*/, void* data) 
   if (search.error || search.result->interrupted) return 2.0;
   if (interrupt_requested()) {
     search.result->interrupted = true;
-    nlopt_force_stop(search.active);
+    nlopt_library().force_stop(search.active);
     return 2.0;
   }
   try {
     return search.evaluate(u);
   } catch (...) {
     search.error = std::current_exception();
-    nlopt_force_stop(search.active);
+    nlopt_library().force_stop(search.active);
     return 2.0;
   }
 }
@@ -99,20 +98,21 @@ double objective(unsigned /*n*/, const double* u, double* /*grad*/, void* data) 
 void run_phase(Search& search, nlopt_algorithm algorithm, int evaluations, std::vector<double>& u) {
   if (evaluations <= 0) return;
   const unsigned n = static_cast<unsigned>(u.size());
-  using Optimizer = std::unique_ptr<std::remove_pointer_t<nlopt_opt>, decltype(&nlopt_destroy)>;
-  const Optimizer opt(nlopt_create(algorithm, n), &nlopt_destroy);
+  const NloptLibrary& nlopt = nlopt_library();
+  using Optimizer = std::unique_ptr<std::remove_pointer_t<nlopt_opt>, decltype(nlopt.destroy)>;
+  const Optimizer opt(nlopt.create(algorithm, n), nlopt.destroy);
   if (!opt) throw std::runtime_error("NLopt cannot create its optimiser");
   search.active = opt.get();
   const std::vector<double> lower(n, 0.0), upper(n, 1.0);
-  nlopt_set_lower_bounds(opt.get(), lower.data());
-  nlopt_set_upper_bounds(opt.get(), upper.data());
-  nlopt_set_min_objective(opt.get(), &objective, &search);
-  nlopt_set_maxeval(opt.get(), evaluations);
-  nlopt_set_xtol_rel(opt.get(), search.evaluator->spec().search.tolerance);
-  if (algorithm == NLOPT_LN_SBPLX) nlopt_set_initial_step1(opt.get(), 0.05);
+  nlopt.set_lower_bounds(opt.get(), lower.data());
+  nlopt.set_upper_bounds(opt.get(), upper.data());
+  nlopt.set_min_objective(opt.get(), &objective, &search);
+  nlopt.set_maxeval(opt.get(), evaluations);
+  nlopt.set_xtol_rel(opt.get(), search.evaluator->spec().search.tolerance);
+  if (algorithm == NLOPT_LN_SBPLX) nlopt.set_initial_step1(opt.get(), 0.05);
   double f = 0.0;
   // Its return code is not the answer: every evaluation is recorded, and the best kept.
-  (void)nlopt_optimize(opt.get(), u.data(), &f);
+  (void)nlopt.optimize(opt.get(), u.data(), &f);
   search.active = nullptr;
   if (search.error) std::rethrow_exception(search.error);
 }

@@ -6,12 +6,15 @@
 
 #include <cmath>
 #include <cstring>
+#include <string>
 
+#include "common/error.h"
 #include "common/interrupt.h"
 #include "design_fixture.h"
 #include "impedance_design/design_grid.h"
 #include "impedance_design/design_optimizer.h"
 #include "impedance_design/design_study.h"
+#include "impedance_design/nlopt_library.h"
 
 namespace hic::impedance_design {
 namespace {
@@ -147,6 +150,28 @@ TEST(DesignOptimizer, AStopRequestEndsItWithoutAnAnswer) {
   EXPECT_TRUE(result.interrupted);
   EXPECT_FALSE(result.best);
   EXPECT_EQ(result.evaluations, 0);
+}
+
+}  // namespace
+}  // namespace hic::impedance_design
+
+namespace hic::impedance_design {
+namespace {
+
+// NLopt is loaded by dlopen (nlopt_library.h): installed, every entry point resolves; missing,
+// the error is an I/O error (exit 3) that names the library and its Debian package.
+TEST(NloptLibrary, LoadsEveryEntryPointOrNamesWhatIsMissing) {
+  const NloptLibrary& lib = nlopt_library();
+  EXPECT_NE(lib.create, nullptr);
+  EXPECT_NE(lib.force_stop, nullptr);
+  try {
+    load_nlopt("libnlopt-that-is-not-installed.so.0");
+    FAIL() << "loaded a library that does not exist";
+  } catch (const IoError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("libnlopt-that-is-not-installed.so.0"), std::string::npos) << what;
+    EXPECT_NE(what.find("libnlopt0"), std::string::npos) << what;
+  }
 }
 
 }  // namespace

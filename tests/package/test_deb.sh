@@ -27,7 +27,7 @@ cat "$WORK/info"
 [ "$(dpkg-deb -f "$deb" Package)" = hic-sim ] || fail "Package is not hic-sim"
 [ "$(dpkg-deb -f "$deb" Version)" = "$VERSION" ] || fail "Version is not $VERSION"
 depends=$(dpkg-deb -f "$deb" Depends)
-for lib in libmuparser liborocos-kdl libstdc++6; do
+for lib in libmuparser liborocos-kdl libstdc++6 libnlopt0; do  # libnlopt0: dlopen, named by hand
   echo "$depends" | grep -q "$lib" || fail "Depends lacks $lib: $depends"
 done
 echo "$depends" | grep -q "libsundials" && fail "Depends names SUNDIALS, linked statically: $depends"
