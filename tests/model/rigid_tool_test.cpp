@@ -95,7 +95,7 @@ TEST(RigidTool, UndampedWristConservesEnergyWithGravityAndAnOffsetCentreOfMass) 
   const double e0 = energy(m);
   double worst = 0.0;
   for (int k = 0; k < 20; ++k) {  // 0.2 s in 20 legs of 10 ms, about two periods
-    m = rk4(body, m, load, g, 1e-5, 1000);
+    m = rk4(body, m, load, g, 2e-5, 500);
     worst = std::max(worst, std::abs(energy(m) - e0));
   }
   EXPECT_LT(worst, 1e-10 * std::abs(e0));
@@ -116,7 +116,7 @@ TEST(RigidTool, OneAxisTorsionalSpringDamperFollowsItsClosedForm) {
   Motion m{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
            Eigen::Quaterniond(Eigen::AngleAxisd(theta0, u))};
   const double T = 0.5;
-  m = rk4(body, m, load, Eigen::Vector3d::Zero(), 1e-5, 50000);
+  m = rk4(body, m, load, Eigen::Vector3d::Zero(), 5e-5, 10000);
   // I th'' + B th' + K th = 0, th(0) = theta0, th'(0) = 0: wn = 44.7 rad/s, zeta = 0.224.
   const double wn = std::sqrt(K / I), zeta = B / (2.0 * std::sqrt(K * I));
   const double wd = wn * std::sqrt(1.0 - zeta * zeta);
@@ -135,7 +135,7 @@ TEST(RigidTool, TorqueFreeAxisymmetricBodyPrecessesAsEulerSays) {
   Motion m{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d(wt, 0.0, w3),
            Eigen::Quaterniond::Identity()};
   const Eigen::Vector3d h0 = inertia_about_tool_point(body, Eigen::Matrix3d::Identity()) * m.w;
-  m = rk4(body, m, none, Eigen::Vector3d::Zero(), 1e-4, 10000);
+  m = rk4(body, m, none, Eigen::Vector3d::Zero(), 2e-4, 5000);
   // Body axes: w1 = wt cos(Omega t), w2 = wt sin(Omega t), w3 constant,
   // Omega = (I3 - I1) w3 / I1 = -1 rad/s.
   const double Omega = (1e-3 - 2e-3) * w3 / 2e-3;
