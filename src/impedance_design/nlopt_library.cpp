@@ -28,9 +28,7 @@ void bind_symbol(void* handle, const char* soname, const char* name, F& out) {
 NloptLibrary load_nlopt(const char* soname) {
   void* handle = ::dlopen(soname, RTLD_NOW | RTLD_LOCAL);  // kept open for the process
   if (!handle) refuse(soname, ::dlerror());
-  const auto bind = [&](const char* name, auto& out) {
-    bind_symbol(handle, soname, name, out);
-  };
+  const auto bind = [&](const char* name, auto& out) { bind_symbol(handle, soname, name, out); };
   NloptLibrary lib{};
   bind("nlopt_create", lib.create);
   bind("nlopt_destroy", lib.destroy);

@@ -31,25 +31,25 @@ void validate(const RigidToolBody& body) {
   }
 }
 
-Wrench wrist_wrench(const WristImpedance& wrist, const RigidToolState& arm,
-                    const RigidToolState& tool) {
+Wrench wrist_wrench(const WristImpedance& wrist, const RigidBodyState& arm,
+                    const RigidBodyState& tool) {
   Wrench w;
   w.force = wrist.stiffness * (arm.p - tool.p) + wrist.damping * (arm.v - tool.v);
   const Eigen::Vector3d phi = rotation_log(tool.R.transpose() * arm.R);  // tool axes
-  w.moment = wrist.rotational_stiffness * (tool.R * phi) +
-             wrist.rotational_damping * (arm.w - tool.w);
+  w.moment =
+      wrist.rotational_stiffness * (tool.R * phi) + wrist.rotational_damping * (arm.w - tool.w);
   return w;
 }
 
 Eigen::Matrix3d inertia_about_tool_point(const RigidToolBody& body, const Eigen::Matrix3d& R) {
   const Eigen::Vector3d& r = body.com;
   const Eigen::Matrix3d shifted =
-      body.inertia + body.mass * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
+      body.inertia +
+      body.mass * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
   return R * shifted * R.transpose();
 }
 
-RigidToolAcceleration rigid_tool_acceleration(const RigidToolBody& body,
-                                              const RigidToolState& tool,
+RigidToolAcceleration rigid_tool_acceleration(const RigidToolBody& body, const RigidBodyState& tool,
                                               const Wrench& applied,
                                               const Eigen::Vector3d& gravity) {
   const double m = body.mass;
@@ -66,7 +66,7 @@ RigidToolAcceleration rigid_tool_acceleration(const RigidToolBody& body,
   return {x.head<3>(), x.tail<3>()};
 }
 
-double kinetic_energy(const RigidToolBody& body, const RigidToolState& tool) {
+double kinetic_energy(const RigidToolBody& body, const RigidBodyState& tool) {
   const Eigen::Vector3d rho = tool.R * body.com;
   const Eigen::Vector3d vc = tool.v + tool.w.cross(rho);
   const Eigen::Matrix3d Ic = tool.R * body.inertia * tool.R.transpose();

@@ -21,26 +21,20 @@
 // the undamped wrist conserves energy at every angle below pi (tested).
 #include <Eigen/Core>
 
+#include "model/rigid_body_state.h"
 #include "model/wrench.h"
 
 namespace hic::model {
 
 struct RigidToolBody {
-  double mass = 0.0;                                       // kg
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();           // m, r_c: from p, tool axes
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();       // kg m^2, I_c: about c, tool axes
+  double mass = 0.0;                                  // kg
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();      // m, r_c: from p, tool axes
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // kg m^2, I_c: about c, tool axes
 };
 
 // Throws std::invalid_argument naming the field: mass positive and finite, the inertia
 // symmetric with principal moments positive and obeying the triangle inequality.
 void validate(const RigidToolBody& body);
-
-struct RigidToolState {
-  Eigen::Vector3d p = Eigen::Vector3d::Zero();          // m
-  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();      // tool axes
-  Eigen::Vector3d v = Eigen::Vector3d::Zero();          // m/s, of p
-  Eigen::Vector3d w = Eigen::Vector3d::Zero();          // rad/s
-};
 
 struct WristImpedance {
   double stiffness = 0.0;             // N/m, K_t
@@ -49,9 +43,9 @@ struct WristImpedance {
   double rotational_damping = 0.0;    // N m s/rad, B_r
 };
 
-// The wrist's wrench on the tool, about p. The arm's frame is a RigidToolState too.
-Wrench wrist_wrench(const WristImpedance& wrist, const RigidToolState& arm,
-                    const RigidToolState& tool);
+// The wrist's wrench on the tool, about p; arm is the arm's tool frame.
+Wrench wrist_wrench(const WristImpedance& wrist, const RigidBodyState& arm,
+                    const RigidBodyState& tool);
 
 struct RigidToolAcceleration {
   Eigen::Vector3d a = Eigen::Vector3d::Zero();      // m/s^2, of p
@@ -59,13 +53,12 @@ struct RigidToolAcceleration {
 };
 
 // Newton-Euler above, with the applied wrench about p.
-RigidToolAcceleration rigid_tool_acceleration(const RigidToolBody& body,
-                                              const RigidToolState& tool,
+RigidToolAcceleration rigid_tool_acceleration(const RigidToolBody& body, const RigidBodyState& tool,
                                               const Wrench& applied,
                                               const Eigen::Vector3d& gravity);
 
 // The body's kinetic energy, J, and its inertia about p in the base frame, kg m^2.
-double kinetic_energy(const RigidToolBody& body, const RigidToolState& tool);
+double kinetic_energy(const RigidToolBody& body, const RigidBodyState& tool);
 Eigen::Matrix3d inertia_about_tool_point(const RigidToolBody& body, const Eigen::Matrix3d& R);
 
 }  // namespace hic::model

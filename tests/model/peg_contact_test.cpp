@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "model/contact_geometry/peg_contact.h"
 
@@ -33,14 +33,16 @@ std::vector<ContactSolid> hole_box(double mu = 0.0, double hole = kHole) {
   return {c};
 }
 
-PegShape peg_shape() { return {kPeg, 0.06, 32}; }
+PegShape peg_shape() {
+  return {kPeg, 0.06, 32};
+}
 
 // Whitney's two-point contact in the x-z plane: the peg's top leans towards +x by theta, its
 // tip's -x edge (rim point 16 of 32) is depth_a into the -x wall, and the mouth's +x edge is
 // depth_b into the peg's +x side.
 struct TwoPoint {
   double theta, depth_a, depth_b;
-  PegState peg;
+  RigidBodyState peg;
   double lever_b;  // m, the mouth contact's distance along the axis from the tip face
 };
 
@@ -58,7 +60,7 @@ TwoPoint two_point(double theta, double depth_a, double depth_b, double hole = k
 }
 
 TEST(PegContact, FreeInsideAndAboveTheHole) {
-  PegState peg;
+  RigidBodyState peg;
   peg.p = {0.0, 0.0, -0.02};
   EXPECT_EQ(peg_contacts(hole_box(), peg_shape(), peg).count, 0);
   peg.p = {0.0, 0.0, 0.01};
@@ -66,7 +68,7 @@ TEST(PegContact, FreeInsideAndAboveTheHole) {
 }
 
 TEST(PegContact, FlatLandingOnTheTopFacePushesEvenlyWithNoMoment) {
-  PegState peg;
+  RigidBodyState peg;
   peg.p = {0.05, 0.0, -2e-6};
   const auto solids = hole_box();
   const PegContacts c = peg_contacts(solids, peg_shape(), peg);
@@ -195,7 +197,7 @@ TEST(PegContact, StraightPegAgainstTheWallFindsTheRimBetweenSamples) {
   // the wall by |p + r u_i| - R.
   const double alpha = std::numbers::pi / 6.0, depth = 2e-6;
   const double e = kHole - kPeg + depth;
-  PegState peg;
+  RigidBodyState peg;
   peg.p = {e * std::cos(alpha), e * std::sin(alpha), -0.02};
   const PegShape shape = peg_shape();
   const PegContacts c = peg_contacts(hole_box(), shape, peg);
@@ -214,9 +216,9 @@ TEST(PegContact, StraightPegAgainstTheWallFindsTheRimBetweenSamples) {
   const PegContact& rim = c.contact[tips];
   EXPECT_EQ(rim.feature, PegFeature::hole_rim);
   EXPECT_NEAR(rim.depth, depth, kLength);
-  EXPECT_NEAR((rim.point - Eigen::Vector3d(kHole * std::cos(alpha), kHole * std::sin(alpha), 0.0))
-                  .norm(),
-              0.0, kLength);
+  EXPECT_NEAR(
+      (rim.point - Eigen::Vector3d(kHole * std::cos(alpha), kHole * std::sin(alpha), 0.0)).norm(),
+      0.0, kLength);
   EXPECT_NEAR((rim.normal + Eigen::Vector3d(std::cos(alpha), std::sin(alpha), 0.0)).norm(), 0.0,
               1e-12);
 }
@@ -226,7 +228,7 @@ TEST(PegContact, DampingResistsApproachAndAPullingPushIsNoForce) {
   auto solids = hole_box();
   solids[0].material.damping = 100.0;  // N s/m
   PegContact a = peg_contacts(solids, peg_shape(), t.peg).contact[0];
-  PegState moving = t.peg;
+  RigidBodyState moving = t.peg;
   moving.v = {-1e-3, 0.0, 0.0};  // into the -x wall: depth grows at 1 mm/s
   EXPECT_NEAR(peg_contact_force(solids[0].material, a, moving).x(), kK * 1e-6 + 100.0 * 1e-3,
               1e-12);

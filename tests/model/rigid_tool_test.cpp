@@ -7,8 +7,8 @@
 #include <functional>
 #include <stdexcept>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "model/orientation_error.h"
 #include "model/rigid_tool.h"
@@ -19,14 +19,14 @@ namespace {
 struct Motion {
   Eigen::Vector3d p, v, w;
   Eigen::Quaterniond q;
-  RigidToolState state() const { return {p, q.normalized().toRotationMatrix(), v, w}; }
+  RigidBodyState state() const { return {p, q.normalized().toRotationMatrix(), v, w}; }
 };
 
-using Load = std::function<Wrench(const RigidToolState&)>;
+using Load = std::function<Wrench(const RigidBodyState&)>;
 
 Motion rate(const RigidToolBody& body, const Motion& m, const Load& load,
             const Eigen::Vector3d& g) {
-  const RigidToolState s = m.state();
+  const RigidBodyState s = m.state();
   const RigidToolAcceleration acc = rigid_tool_acceleration(body, s, load(s), g);
   Motion d;
   d.p = m.v;
@@ -57,7 +57,8 @@ Motion rk4(const RigidToolBody& body, Motion m, const Load& load, const Eigen::V
     m.p += dt / 6 * (k1.p + 2 * k2.p + 2 * k3.p + k4.p);
     m.v += dt / 6 * (k1.v + 2 * k2.v + 2 * k3.v + k4.v);
     m.w += dt / 6 * (k1.w + 2 * k2.w + 2 * k3.w + k4.w);
-    m.q.coeffs() += dt / 6 * (k1.q.coeffs() + 2 * k2.q.coeffs() + 2 * k3.q.coeffs() + k4.q.coeffs());
+    m.q.coeffs() +=
+        dt / 6 * (k1.q.coeffs() + 2 * k2.q.coeffs() + 2 * k3.q.coeffs() + k4.q.coeffs());
     m.q.normalize();
   }
   return m;
@@ -78,20 +79,23 @@ TEST(RigidTool, UndampedWristConservesEnergyWithGravityAndAnOffsetCentreOfMass) 
   const WristImpedance wrist{2000.0, 0.0, 5.0, 0.0};
   // The arm's frame fixed, turned: with identity axes the moment's frame would not be tested
   // (R phi = phi when phi is R's own axis).
-  RigidToolState arm;
+  RigidBodyState arm;
   arm.p = {0.001, 0.0, -0.002};
   arm.R = Eigen::AngleAxisd(-0.4, Eigen::Vector3d(0.2, 0.1, 1.0).normalized()).toRotationMatrix();
   const Eigen::Vector3d g(0.0, 0.0, -9.81);
-  const Load load = [&](const RigidToolState& s) { return wrist_wrench(wrist, arm, s); };
+  const Load load = [&](const RigidBodyState& s) { return wrist_wrench(wrist, arm, s); };
   const auto energy = [&](const Motion& m) {
-    const RigidToolState s = m.state();
+    const RigidBodyState s = m.state();
     const Eigen::Vector3d phi = rotation_log(s.R.transpose() * arm.R);
     const Eigen::Vector3d c = s.p + s.R * body.com;
     return kinetic_energy(body, s) + 0.5 * wrist.stiffness * (arm.p - s.p).squaredNorm() +
            0.5 * wrist.rotational_stiffness * phi.squaredNorm() - body.mass * g.dot(c);
   };
-  Motion m{{0.002, -0.001, 0.001}, {0.01, 0.0, -0.02}, {0.5, -0.2, 1.0},
-           Eigen::Quaterniond(Eigen::AngleAxisd(0.6, Eigen::Vector3d(0.3, -1.0, 0.5).normalized()))};
+  Motion m{
+      {0.002, -0.001, 0.001},
+      {0.01, 0.0, -0.02},
+      {0.5, -0.2, 1.0},
+      Eigen::Quaterniond(Eigen::AngleAxisd(0.6, Eigen::Vector3d(0.3, -1.0, 0.5).normalized()))};
   const double e0 = energy(m);
   double worst = 0.0;
   for (int k = 0; k < 20; ++k) {  // 0.2 s in 20 legs of 10 ms, about two periods
@@ -111,8 +115,8 @@ TEST(RigidTool, OneAxisTorsionalSpringDamperFollowsItsClosedForm) {
   const Eigen::Vector3d u = Q.col(2);  // a principal axis, I_u = 2.5e-3 kg m^2
   const double I = 2.5e-3, K = 5.0, B = 0.05, theta0 = 0.5;
   const WristImpedance wrist{0.0, 0.0, K, B};
-  const RigidToolState arm;
-  const Load load = [&](const RigidToolState& s) { return wrist_wrench(wrist, arm, s); };
+  const RigidBodyState arm;
+  const Load load = [&](const RigidBodyState& s) { return wrist_wrench(wrist, arm, s); };
   Motion m{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
            Eigen::Quaterniond(Eigen::AngleAxisd(theta0, u))};
   const double T = 0.5;
@@ -130,7 +134,7 @@ TEST(RigidTool, TorqueFreeAxisymmetricBodyPrecessesAsEulerSays) {
   RigidToolBody body;
   body.mass = 1.0;
   body.inertia = Eigen::Vector3d(2e-3, 2e-3, 1e-3).asDiagonal();
-  const Load none = [](const RigidToolState&) { return Wrench{}; };
+  const Load none = [](const RigidBodyState&) { return Wrench{}; };
   const double w3 = 2.0, wt = 0.3, T = 1.0;
   Motion m{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d(wt, 0.0, w3),
            Eigen::Quaterniond::Identity()};
@@ -141,15 +145,15 @@ TEST(RigidTool, TorqueFreeAxisymmetricBodyPrecessesAsEulerSays) {
   const double Omega = (1e-3 - 2e-3) * w3 / 2e-3;
   const Eigen::Matrix3d R = m.state().R;
   const Eigen::Vector3d body_w = R.transpose() * m.w;
-  EXPECT_NEAR((body_w - Eigen::Vector3d(wt * std::cos(Omega * T), wt * std::sin(Omega * T), w3))
-                  .norm(),
-              0.0, 1e-10);
+  EXPECT_NEAR(
+      (body_w - Eigen::Vector3d(wt * std::cos(Omega * T), wt * std::sin(Omega * T), w3)).norm(),
+      0.0, 1e-10);
   EXPECT_NEAR((inertia_about_tool_point(body, R) * m.w - h0).norm(), 0.0, 1e-13);
 }
 
 TEST(RigidTool, WeightBalancedAtTheToolPointGivesNoAcceleration) {
   const RigidToolBody body = offset_body();
-  RigidToolState s;
+  RigidBodyState s;
   s.R = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()).toRotationMatrix();
   const Eigen::Vector3d g(0.0, 0.0, -9.81);
   const Eigen::Vector3d rho = s.R * body.com;

@@ -11,25 +11,22 @@
 namespace hic::model {
 namespace {
 
-constexpr double kSlideScale = 1e-3;  // m/s, v_s of the friction's regularisation
 // The hole's rim is sampled at this many azimuths, then the deepest sample's neighbourhood is
 // refined by bisection: 2^-60 of the bracket's 11 degrees is below 1e-17 rad.
 constexpr int kRimSamples = 64;
 constexpr int kRefineSteps = 60;
 
-bool round_hole(const Solid& s) {
-  return s.kind == SolidKind::box_with_hole && s.hole_shape == HoleShape::round;
-}
-
 // The hole's rim point at azimuth phi against the peg's side.
 struct RimPoint {
-  double depth = 0.0;   // m, radius - distance from the axis
-  double axial = 0.0;   // m, along the axis from the tip face
+  double depth = 0.0;  // m, radius - distance from the axis
+  double axial = 0.0;  // m, along the axis from the tip face
   Eigen::Vector3d point{0.0, 0.0, 0.0};
-  Eigen::Vector3d normal{0.0, 0.0, 1.0};  // on the peg: from the rim point away from the axis's side
+  Eigen::Vector3d normal{0.0, 0.0,
+                         1.0};  // on the peg: from the rim point away from the axis's side
 };
 
-RimPoint rim_against_side(const Solid& s, const PegShape& shape, const PegState& peg, double phi) {
+RimPoint rim_against_side(const Solid& s, const PegShape& shape, const RigidBodyState& peg,
+                          double phi) {
   RimPoint out;
   out.point = {s.hole_center.x() + s.hole_radius * std::cos(phi),
                s.hole_center.y() + s.hole_radius * std::sin(phi), s.max.z()};
@@ -45,7 +42,8 @@ RimPoint rim_against_side(const Solid& s, const PegShape& shape, const PegState&
 
 // The rate of the squared distance from the axis along the rim, halved: radial . dc/dphi / R
 // (radial is perpendicular to the axis); it rises through 0 at the deepest point.
-double distance_slope(const Solid& s, const PegShape& shape, const PegState& peg, double phi) {
+double distance_slope(const Solid& s, const PegShape& shape, const RigidBodyState& peg,
+                      double phi) {
   const RimPoint r = rim_against_side(s, shape, peg, phi);
   const double distance = shape.radius - r.depth;
   return -distance * r.normal.dot(Eigen::Vector3d(-std::sin(phi), std::cos(phi), 0.0));
@@ -54,7 +52,7 @@ double distance_slope(const Solid& s, const PegShape& shape, const PegState& peg
 // The deepest rim point: the best of kRimSamples azimuths, then bisection on the slope of the
 // distance in the samples' neighbourhood. (Searching on the depth itself stalls at 1e-7 rad:
 // near its maximum the depth is flat to round-off.)
-RimPoint deepest_rim_point(const Solid& s, const PegShape& shape, const PegState& peg) {
+RimPoint deepest_rim_point(const Solid& s, const PegShape& shape, const RigidBodyState& peg) {
   const double step = 2.0 * std::numbers::pi / kRimSamples;
   double best_phi = 0.0, best = -std::numeric_limits<double>::infinity();
   for (int k = 0; k < kRimSamples; ++k) {
@@ -83,7 +81,7 @@ void add(PegContacts& out, const PegContact& c) {
 }
 
 void add_tip_rim(PegContacts& out, const std::vector<ContactSolid>& solids, const PegShape& shape,
-                 const PegState& peg) {
+                 const RigidBodyState& peg) {
   for (int i = 0; i < shape.rim_points; ++i) {
     const Eigen::Vector3d x = rim_point(shape, peg, i);
     for (std::size_t k = 0; k < solids.size(); ++k) {  // a point is in one solid at most
@@ -98,8 +96,8 @@ void add_tip_rim(PegContacts& out, const std::vector<ContactSolid>& solids, cons
   }
 }
 
-void add_hole_rims(PegContacts& out, const std::vector<ContactSolid>& solids,
-                   const PegShape& shape, const PegState& peg) {
+void add_hole_rims(PegContacts& out, const std::vector<ContactSolid>& solids, const PegShape& shape,
+                   const RigidBodyState& peg) {
   for (std::size_t k = 0; k < solids.size(); ++k) {
     const Solid& s = solids[k].solid;
     if (!round_hole(s)) continue;  // a rectangular mouth's edges are not modelled
@@ -123,13 +121,13 @@ void validate(const PegShape& shape) {
   }
 }
 
-Eigen::Vector3d rim_point(const PegShape& shape, const PegState& peg, int i) {
+Eigen::Vector3d rim_point(const PegShape& shape, const RigidBodyState& peg, int i) {
   const double phi = 2.0 * std::numbers::pi * i / shape.rim_points;
   return peg.p + shape.radius * (std::cos(phi) * peg.R.col(0) + std::sin(phi) * peg.R.col(1));
 }
 
 PegContacts peg_contacts(const std::vector<ContactSolid>& solids, const PegShape& shape,
-                         const PegState& peg) {
+                         const RigidBodyState& peg) {
   PegContacts out;
   add_tip_rim(out, solids, shape, peg);
   add_hole_rims(out, solids, shape, peg);
@@ -137,19 +135,19 @@ PegContacts peg_contacts(const std::vector<ContactSolid>& solids, const PegShape
 }
 
 Eigen::Vector3d peg_contact_force(const ContactMaterial& material, const PegContact& contact,
-                                  const PegState& peg) {
+                                  const RigidBodyState& peg) {
   // The velocity of the peg's material point at the contact.
   const Eigen::Vector3d velocity = peg.v + peg.w.cross(contact.point - peg.p);
   const double normal_speed = velocity.dot(contact.normal);
   const double fn = material.stiffness * contact.depth - material.damping * normal_speed;
   if (!(fn > 0.0)) return Eigen::Vector3d::Zero();
   const Eigen::Vector3d vt = velocity - normal_speed * contact.normal;
-  const double scale = std::sqrt(vt.squaredNorm() + kSlideScale * kSlideScale);
+  const double scale = std::sqrt(vt.squaredNorm() + kSlipLeanSpeed * kSlipLeanSpeed);
   return fn * contact.normal - (material.mu * fn / scale) * vt - material.viscous * vt;
 }
 
 Wrench peg_contact_wrench(const std::vector<ContactSolid>& solids, const PegContacts& contacts,
-                          const PegState& peg) {
+                          const RigidBodyState& peg) {
   Wrench w;
   for (int i = 0; i < contacts.count; ++i) {
     const PegContact& c = contacts.contact[static_cast<std::size_t>(i)];

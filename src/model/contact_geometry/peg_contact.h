@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 
 #include "model/contact_geometry/point_contact.h"
+#include "model/rigid_body_state.h"
 #include "model/wrench.h"
 
 namespace hic::model {
@@ -30,16 +31,6 @@ struct PegShape {
 
 // Throws std::invalid_argument naming the field when the shape is not well formed.
 void validate(const PegShape& shape);
-
-// The peg's pose and twist in the base frame: p the tip face's centre (the tool point), R the
-// tool frame (its z column the axis, from the tip into the peg), v the velocity of p, w the
-// angular velocity.
-struct PegState {
-  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d p{0.0, 0.0, 0.0};
-  Eigen::Vector3d v{0.0, 0.0, 0.0};
-  Eigen::Vector3d w{0.0, 0.0, 0.0};
-};
 
 enum class PegFeature { tip_rim, hole_rim };
 
@@ -61,19 +52,22 @@ struct PegContacts {
   int count = 0;
 };
 
+// Below, the peg's state has p at the tip face's centre (the tool point) and R the tool frame,
+// its z column the axis, from the tip into the peg.
+
 // Rim point i of the tip face, base frame.
-Eigen::Vector3d rim_point(const PegShape& shape, const PegState& peg, int i);
+Eigen::Vector3d rim_point(const PegShape& shape, const RigidBodyState& peg, int i);
 
 // Every contact of the peg with the solids; a solid gives at most one hole-rim contact.
 PegContacts peg_contacts(const std::vector<ContactSolid>& solids, const PegShape& shape,
-                         const PegState& peg);
+                         const RigidBodyState& peg);
 
 // The force of one contact on the peg, N (normal push and friction; 0 when the push is not).
 Eigen::Vector3d peg_contact_force(const ContactMaterial& material, const PegContact& contact,
-                                  const PegState& peg);
+                                  const RigidBodyState& peg);
 
 // The sum of the contacts' forces on the peg and of their moments about p, the tip face's centre.
 Wrench peg_contact_wrench(const std::vector<ContactSolid>& solids, const PegContacts& contacts,
-                          const PegState& peg);
+                          const RigidBodyState& peg);
 
 }  // namespace hic::model

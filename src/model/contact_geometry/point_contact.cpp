@@ -8,11 +8,6 @@ namespace hic::model {
 
 namespace {
 
-// v_s: below about this tangential speed the slip direction leans on s0 (contact_force), and a
-// point slower than it at a slip root has stopped (the stick-or-slip test decides); faster,
-// its path turned more than 90 degrees from s0 and it slips on along vt.
-constexpr double kSlipLeanSpeed = 1e-3;  // m/s
-
 Eigen::Vector3d tangential(const Eigen::Vector3d& n, const Eigen::Vector3d& v) {
   return v - n.dot(v) * n;
 }

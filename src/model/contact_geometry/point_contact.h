@@ -21,6 +21,12 @@
 
 namespace hic::model {
 
+// v_s: below about this tangential speed the slip direction leans on s0 (contact_force), and a
+// point slower than it at a slip root has stopped (the stick-or-slip test decides); faster,
+// its path turned more than 90 degrees from s0 and it slips on along vt. The rigid peg's
+// regularised friction uses the same speed (peg_contact.h).
+constexpr double kSlipLeanSpeed = 1e-3;  // m/s
+
 struct ContactMaterial {
   double stiffness = 0.0;        // N/m, normal spring k (> 0)
   double damping = 0.0;          // N s/m, normal damper c

@@ -12,7 +12,6 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 bool has_hole(const Solid& s) { return s.kind == SolidKind::box_with_hole; }
-bool round_hole(const Solid& s) { return has_hole(s) && s.hole_shape == HoleShape::round; }
 
 // The planar faces: the plane offset o and outward normal n, depth = o - n . p.
 struct Plane {
@@ -71,6 +70,8 @@ double box_gap(const Solid& s, const Eigen::Vector3d& p) {
 }
 
 }  // namespace
+
+bool round_hole(const Solid& s) { return has_hole(s) && s.hole_shape == HoleShape::round; }
 
 int face_count(const Solid& s) {
   switch (s.kind) {

@@ -37,6 +37,9 @@ constexpr int round_wall = 7;                                    // material at 
 constexpr int wall_x_low = 7, wall_x_high = 8, wall_y_low = 9, wall_y_high = 10;  // rectangular
 }  // namespace face
 
+// A box with a round hole (the hole's wall is face::round_wall, its mouth a circle).
+bool round_hole(const Solid& s);
+
 int face_count(const Solid& s);
 const char* face_name(const Solid& s, int f);
 
